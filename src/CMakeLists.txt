@@ -1,0 +1,26 @@
+# One library per layer (DESIGN.md section 2); dependencies flow one way:
+# cli -> loop -> ensemble -> lab -> measure -> dem; io and stats are leaves.
+# The engine is an OBJECT library: laws and effects register themselves from their own files,
+# and an object library keeps every registrar in the link.
+file(GLOB LIQ_DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/dem/models/*.cpp)
+add_library(liq_dem OBJECT ${LIQ_DEM_SOURCES})
+target_include_directories(liq_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(liq_dem PUBLIC Eigen3::Eigen)
+
+add_library(liq_stats INTERFACE)
+target_include_directories(liq_stats INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(liq_stats INTERFACE GSL::gsl)
+
+file(GLOB LIQ_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(liq_io STATIC ${LIQ_IO_SOURCES})
+target_link_libraries(liq_io PUBLIC liq_dem yaml-cpp hdf5::hdf5)
+
+file(GLOB LIQ_LAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lab/*.cpp)
+add_library(liq_lab STATIC ${LIQ_LAB_SOURCES})
+target_link_libraries(liq_lab PUBLIC liq_dem liq_io liq_stats)
+
+file(GLOB LIQ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(liq ${LIQ_CLI_SOURCES})
+target_link_libraries(liq PRIVATE liq_lab liq_io liq_dem CLI11::CLI11)
+set_target_properties(liq PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,108 @@
+// `liq bench`: engine throughput on a dense, frictional, periodic packing (issue 2, item 7):
+// radii uniform in [1.25, 1.75] mm, 2640 kg/m3, kn = ks = 3e8 N/m, mu = 0.5, a normal dashpot
+// giving e = 0.5, no shear dashpot, no local damping, dt = 5e-8 s. The peer decks in
+// bench/peers run the same packing file with the same law.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+
+#include "cli/commands.hpp"
+#include "dem/models/registry.hpp"
+#include "dem/system.hpp"
+#include "io/packing_file.hpp"
+#include "lab/dense_packing.hpp"
+
+namespace liq::cli {
+namespace {
+
+struct BenchOptions {
+  std::size_t particles = 10000;
+  long steps = 2000;
+  std::string packing;
+  std::string write_packing;
+  std::uint64_t seed = 1;
+  double skin = 2.5e-4;
+};
+
+// beta for a restitution coefficient e (full dashpot): e = exp(-pi*beta/sqrt(1-beta^2)).
+double beta_for_restitution(double e) {
+  const double l = std::log(e);
+  return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+}
+
+int run_bench(const BenchOptions& o) {
+  io::SpherePacking packing;
+  if (!o.packing.empty()) {
+    packing = io::read_packing(o.packing);
+  } else {
+    lab::DensePackingSpec spec;
+    spec.particles = o.particles;
+    spec.seed = o.seed;
+    lab::DensePackingReport rep;
+    const auto t0 = std::chrono::steady_clock::now();
+    packing = lab::make_dense_packing(spec, &rep);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("packing: generated %zu spheres in %ld steps, %.1f s (Z after preparation %.2f)\n",
+                packing.r.size(), rep.steps, secs, rep.coordination);
+  }
+  if (!o.write_packing.empty()) io::write_packing(o.write_packing, packing);
+
+  dem::ContactModelSpec spec;
+  spec.normal.params.values["kn"] = 3e8;
+  spec.tangential.params.values["ks"] = 3e8;
+  spec.tangential.params.values["mu"] = 0.5;
+  spec.damping.params.values["beta_n"] = beta_for_restitution(0.5);
+  spec.damping.params.values["beta_s"] = 0.0;
+  const auto model = dem::make_contact_model(spec);
+  dem::System sys(model, model);
+  sys.set_periodic_cell(packing.size());
+  double v_solid = 0;
+  for (std::size_t i = 0; i < packing.r.size(); ++i) {
+    sys.add_particle(packing.x[i] - packing.lo, packing.r[i], 2640.0);
+    v_solid += 4.0 / 3.0 * std::numbers::pi * std::pow(packing.r[i], 3);
+  }
+  sys.set_skin(o.skin);
+  sys.set_timestep({5e-8, 0.2});
+  sys.prepare();
+  for (int k = 0; k < 10; ++k) sys.step();  // warm-up, outside the timing
+  sys.reset_ledger();
+  long contacts = 0;
+  for (std::size_t k = 0; k < sys.pairs().count; ++k) contacts += sys.pairs().touching(k);
+  const std::size_t n = sys.particles().size();
+  std::printf("particles: %zu  solid_fraction: %.4f  Z: %.2f  pairs_in_list: %zu\n", n,
+              v_solid / sys.cell()->volume(), 2.0 * double(contacts) / double(n),
+              sys.pairs().count);
+  std::printf("dt: %.3g s  dt_crit: %.3g s  skin: %.3g m  model: %s\n", sys.dt(),
+              sys.critical_timestep(), sys.skin(), model.description.c_str());
+  const long rebuilds0 = sys.rebuilds();
+  const auto t0 = std::chrono::steady_clock::now();
+  sys.run(o.steps);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("steps: %ld  wall_s: %.3f  rebuilds: %ld  energy_balance_error_J: %.3g\n", o.steps,
+              secs, sys.rebuilds() - rebuilds0, sys.ledger().balance_error());
+  std::printf("particle_steps_per_s: %.4g\n", double(n) * double(o.steps) / secs);
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* cmd = app.add_subcommand("bench", "engine throughput on a dense periodic packing");
+  cmd->add_option("--particles", o->particles, "particles to generate (ignored with --packing)")
+      ->check(CLI::Range(std::size_t(2), std::size_t(100000000)));
+  cmd->add_option("--steps", o->steps, "timed steps")->check(CLI::PositiveNumber);
+  cmd->add_option("--packing", o->packing, "read the packing (box line, then `x y z r`)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--write-packing", o->write_packing, "write the packing used, for the peers");
+  cmd->add_option("--seed", o->seed, "seed of the generated packing");
+  cmd->add_option("--skin", o->skin, "Verlet skin, m")->check(CLI::PositiveNumber);
+  cmd->callback([o] {
+    const int rc = run_bench(*o);
+    if (rc) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace liq::cli

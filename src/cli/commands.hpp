@@ -1,0 +1,7 @@
+#pragma once
+// Each subcommand registers itself on the application; its callback runs the command.
+#include <CLI/CLI.hpp>
+
+namespace liq::cli {
+void add_bench_command(CLI::App& app);
+}

@@ -1,0 +1,126 @@
+#include "dem/contact_forces.hpp"
+
+#include <cmath>
+
+#include "dem/models/damping_viscous.hpp"
+#include "dem/models/erased.hpp"
+#include "dem/models/normal_linear.hpp"
+#include "dem/models/rolling_none.hpp"
+#include "dem/models/tangential_coulomb.hpp"
+
+namespace liq::dem {
+namespace {
+
+// Runs `body` with the dashpot switches of the model as compile-time constants.
+template <class F>
+void with_dashpots(const ContactModel& m, F&& body) {
+  const bool nd = m.normal_dashpot(), sd = m.shear_dashpot();
+  if (nd && sd) body(std::true_type{}, std::true_type{});
+  else if (nd) body(std::true_type{}, std::false_type{});
+  else if (sd) body(std::false_type{}, std::true_type{});
+  else body(std::false_type{}, std::false_type{});
+}
+
+auto any_laws(const ContactModel& m) {
+  return Laws<AnyNormal, AnyDamping, AnyTangential, AnyRolling>{
+      {m.normal.get()}, {m.damping.get()}, {m.tangential.get()}, {m.rolling.get()}};
+}
+
+template <bool kND, bool kSD, class L>
+void wall_loop(const L& laws, const KernelContext& ctx, Wall& wall, WallContacts& wc,
+               Particles& p, ForceSums& sums) {
+  wall.force = Vec3::Zero();
+  wall.radial_force = 0;
+  wall.dashpot_force = Vec3::Zero();
+  wall.dashpot_radial_force = 0;
+  wall.contacts = 0;
+  const auto* plane = std::get_if<PlaneWall>(&wall.shape);
+  const auto* cyl = std::get_if<CylinderWall>(&wall.shape);
+  const std::size_t cap = wc.capacity();
+  const int H = wc.stride;
+  for (std::size_t k = 0; k < wc.count; ++k) {
+    const std::uint32_t i = wc.i[k];
+    const Vec3 xi = p.position(i);
+    const double ri = p.radius(i);
+    Vec3 n, vwall;
+    double d;
+    if (plane) {
+      d = ri - (xi - plane->point).dot(plane->normal);
+      n = -plane->normal;
+      vwall = plane->velocity_prev;
+    } else {
+      const Vec3 rho(xi.x() - cyl->centre.x(), xi.y() - cyl->centre.y(), 0.0);
+      const double len = rho.norm();
+      d = len + ri - cyl->radius;
+      n = len > 0 ? Vec3(rho / len) : Vec3::UnitX();
+      vwall = cyl->radial_velocity_prev * n;
+    }
+    if (d <= 0) {
+      if (wc.overlap[k] > 0) {
+        wc.overlap[k] = wc.fn[k] = 0;
+        for (int s = 0; s < H; ++s) wc.history[s * cap + k] = 0;
+      }
+      continue;
+    }
+    const V3<double> nn{n.x(), n.y(), n.z()};
+    const V3<double> wi{p.w[i].a[0], p.w[i].a[1], p.w[i].a[2]};
+    const V3<double> vi{p.v[i].a[0], p.v[i].a[1], p.v[i].a[2]};
+    const V3<double> vrel = V3<double>{vwall.x(), vwall.y(), vwall.z()} - vi - ri * cross(wi, nn);
+    double h[kMaxHistory];
+    for (int s = 0; s < H; ++s) h[s] = wc.history[s * cap + k];
+    const Coeff<double> c = coeff_of(wc.coefficients(k));
+    const auto o =
+        contact_response<kND, kSD>(laws, c, d, nn, vrel, wi, -wi, ctx.dt, h, H, true);
+    for (int s = 0; s < H; ++s) wc.history[s * cap + k] = h[s];
+    wc.fn[k] = o.fn;
+    wc.overlap[k] = d;
+    sums.slip += o.slip;
+    const Vec3 F = to_vec3(o.force);
+    p.f[i].set(p.force(i) - F);
+    p.t[i].set(p.torque(i) - ri * to_vec3(cross(nn, o.tangent)) - to_vec3(o.moment));
+    wall.force += F;
+    wall.radial_force += o.fn;
+    ++wall.contacts;
+    if constexpr (kND || kSD) {
+      add_record(ctx.fd[i], -o.dash);
+      wall.dashpot_force += to_vec3(o.dash);
+      wall.dashpot_radial_force += dot(o.dash, nn);
+    }
+    if constexpr (kSD) add_record(ctx.td[i], -(ri * cross(nn, o.dash_shear)));
+    if (ctx.virial) sums.virial.noalias() += F * (ri * n).transpose();
+  }
+  if (plane) wall.radial_force = 0;
+}
+
+}  // namespace
+
+void compute_pair_forces(const ContactModel& m, const KernelContext& ctx, PairList& pl,
+                         Particles& p, ForceSums& sums) {
+  // Compiled in lanes for the baseline PFC linear model; any other law, one contact at a time
+  // through its slot interface.
+  const auto* ln = dynamic_cast<const ErasedNormal<LinearNormal>*>(m.normal.get());
+  const auto* vd = dynamic_cast<const ErasedDamping<ViscousDamping>*>(m.damping.get());
+  const auto* ct = dynamic_cast<const ErasedTangential<CoulombTangential>*>(m.tangential.get());
+  const auto* nr = dynamic_cast<const ErasedRolling<NoRolling>*>(m.rolling.get());
+  with_dashpots(m, [&](auto nd, auto sd) {
+    if (ln && vd && ct && nr) {
+      const Laws<LinearNormal, ViscousDamping, CoulombTangential, NoRolling> laws{
+          ln->law, vd->law, ct->law, nr->law};
+      pair_kernel<Pack, nd(), sd()>(laws, ctx, pl, p, sums);
+    } else {
+      pair_kernel<double, nd(), sd()>(any_laws(m), ctx, pl, p, sums);
+    }
+  });
+}
+
+void compute_wall_forces(const ContactModel& m, const KernelContext& ctx,
+                         std::vector<Wall>& walls, std::vector<WallContacts>& contacts,
+                         Particles& p, ForceSums& sums) {
+  const auto laws = any_laws(m);
+  with_dashpots(m, [&](auto nd, auto sd) {
+    for (std::size_t w = 0; w < walls.size(); ++w)
+      wall_loop<nd(), sd()>(laws, ctx, walls[w], contacts[w], p, sums);
+  });
+}
+
+}  // namespace liq::dem

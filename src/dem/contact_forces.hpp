@@ -1,0 +1,20 @@
+#pragma once
+// Contact force evaluation for particle pairs and wall contacts: picks the compiled contact
+// loop for the configured laws (pair_kernel.hpp) and runs the wall loops.
+#include <vector>
+
+#include "dem/contact_model.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/pair_kernel.hpp"
+#include "dem/walls.hpp"
+
+namespace liq::dem {
+
+void compute_pair_forces(const ContactModel& model, const KernelContext& ctx, PairList& pairs,
+                         Particles& p, ForceSums& sums);
+
+void compute_wall_forces(const ContactModel& model, const KernelContext& ctx,
+                         std::vector<Wall>& walls, std::vector<WallContacts>& contacts,
+                         Particles& p, ForceSums& sums);
+
+}  // namespace liq::dem

@@ -1,0 +1,90 @@
+#pragma once
+// The contact model: one law per slot, evaluated in a fixed order
+//   normal -> damping -> clip Fn -> tangential(Fn_spring) -> rolling(Fn_spring)
+// (DESIGN.md section 3, STYLE.md). Each law is a value type with its parameters, its history
+// size and stateless compute functions written once as templates over the lane type
+// (lanes.hpp; see models/ for the pattern). A law added in its own file registers itself
+// (models/registry.hpp) and plugs in without touching the engine: the pair loop is compiled
+// for the baseline laws and reaches any other law through the slot interfaces below, one
+// indirect call per contact and slot.
+#include <memory>
+#include <string>
+
+#include "dem/lanes.hpp"
+#include "dem/pair_coefficients.hpp"
+#include "dem/types.hpp"
+
+namespace liq::dem {
+
+template <class T>
+struct TangentialResult {
+  V3<T> fs;           // elastic shear force on j, N
+  MaskOf<T> sliding;  // Coulomb limit reached this step
+  T slip;             // frictional work of this step, J
+};
+
+template <class T>
+struct RollingResult {
+  V3<T> moment;  // rolling moment on j, N m
+  T slip;        // rolling-friction work of this step, J
+};
+
+struct NormalSlotLaw {
+  virtual ~NormalSlotLaw() = default;
+  virtual void fill(PairCoefficients& c) const = 0;
+  virtual double force(const Coeff<double>& c, double overlap) const = 0;   // spring, N
+  virtual double energy(const Coeff<double>& c, double overlap) const = 0;  // J
+};
+
+struct DampingSlotLaw {
+  virtual ~DampingSlotLaw() = default;
+  virtual void fill(PairCoefficients& c) const = 0;
+  virtual bool normal_dashpot() const = 0;
+  virtual bool shear_dashpot() const = 0;
+  virtual double normal(const Coeff<double>& c, double vn) const = 0;  // dashpot force, N
+  virtual double clip(double fn_total) const = 0;
+  virtual V3<double> shear(const Coeff<double>& c, const V3<double>& vt) const = 0;  // N
+};
+
+struct TangentialSlotLaw {
+  virtual ~TangentialSlotLaw() = default;
+  virtual int history_size() const = 0;
+  virtual void fill(PairCoefficients& c) const = 0;
+  virtual TangentialResult<double> compute(const Coeff<double>& c, double fn_spring,
+                                           const V3<double>& n, const V3<double>& dus,
+                                           double twist, double* h) const = 0;
+  virtual double energy(const Coeff<double>& c, const double* h) const = 0;
+};
+
+struct RollingSlotLaw {
+  virtual ~RollingSlotLaw() = default;
+  virtual int history_size() const = 0;
+  virtual void fill(PairCoefficients& c) const = 0;
+  // dtheta: rotation of j relative to i this step, (w_j - w_i)*dt (rad); the law takes the
+  // part it resists (e.g. the tangent-plane, rolling part).
+  virtual RollingResult<double> compute(const Coeff<double>& c, double fn_spring,
+                                        const V3<double>& n, const V3<double>& dtheta,
+                                        double* h) const = 0;
+  virtual double energy(const Coeff<double>& c, const double* h) const = 0;
+};
+
+struct ContactModel {
+  std::shared_ptr<const NormalSlotLaw> normal;
+  std::shared_ptr<const DampingSlotLaw> damping;
+  std::shared_ptr<const TangentialSlotLaw> tangential;
+  std::shared_ptr<const RollingSlotLaw> rolling;
+  std::string description;  // e.g. "linear+viscous+coulomb+none"
+
+  int history_size() const { return tangential->history_size() + rolling->history_size(); }
+  int rolling_offset() const { return tangential->history_size(); }
+  bool normal_dashpot() const { return damping->normal_dashpot(); }
+  bool shear_dashpot() const { return damping->shear_dashpot(); }
+  bool has_dashpots() const { return normal_dashpot() || shear_dashpot(); }
+  // Coefficients of a pair of spheres (for a wall: rj = 0 and mj = 0 mean "rigid").
+  PairCoefficients coefficients(double ri, double rj, double mi, double mj) const;
+  // Strain energy stored in one contact (J), from its overlap and history.
+  double energy(const PairCoefficients& c, double overlap, const double* h) const;
+  void validate() const;  // throws dem::Error when a slot is empty or history is too long
+};
+
+}  // namespace liq::dem

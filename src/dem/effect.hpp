@@ -1,0 +1,44 @@
+#pragma once
+// Per-particle physical effects (gravity, later pore-fluid drag): an item in a list the engine
+// applies after the contacts, each step. An effect adds forces and torques into its own
+// buffers; the engine adds them to the particles and books their work in the effect's own
+// ledger channel, so the integrator never changes for a new effect. An effect owns its
+// parameters, their defaults (off) and validation; it registers itself from its own file.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/models/law_params.hpp"
+#include "dem/particles.hpp"
+#include "dem/periodic_cell.hpp"
+
+namespace liq::dem {
+
+struct EffectContext {
+  double time = 0;                     // s, of this force evaluation
+  double dt = 0;                       // s
+  const PeriodicCell* cell = nullptr;  // null without a periodic cell
+};
+
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  virtual std::string name() const = 0;
+  // Adds this effect's force and torque on every particle (buffers are zeroed and sized).
+  virtual void add_forces(const Particles& p, const EffectContext& ctx, std::vector<Vec3>& force,
+                          std::vector<Vec3>& torque) = 0;
+};
+
+struct EffectEntry {
+  std::string name;
+  std::vector<ParamInfo> params;
+  std::function<std::unique_ptr<Effect>(const LawParams&)> make;
+};
+const std::vector<EffectEntry>& registered_effects();
+const EffectEntry* find_effect(const std::string& name);
+bool add_effect(EffectEntry entry);
+// Validates against the declaration (unknown key, range) and builds the effect.
+std::unique_ptr<Effect> make_effect(const std::string& name, const LawParams& params);
+
+}  // namespace liq::dem

@@ -1,0 +1,71 @@
+#include "dem/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/lanes.hpp"
+
+namespace liq::dem {
+namespace {
+// Records are 4 doubles (x, y, z, spare); the spare lane of velocities and forces is zero, so
+// whole-record arithmetic is exact for the three components.
+inline Pack load(const Rec4& r) {
+  Pack p;
+  std::memcpy(&p, r.a, sizeof p);
+  return p;
+}
+inline void store(Rec4& r, const Pack& p) { std::memcpy(r.a, &p, sizeof p); }
+inline double dot3(const Pack& a, const Pack& b) {  // spare lanes are zero
+  const Pack c = a * b;
+  return (c[0] + c[1]) + c[2];
+}
+inline Pack local_damping(const Pack& f, const Pack& v, double alpha) {
+  const Pack zero{0, 0, 0, 0};
+  const Pack mag = alpha * (f < zero ? -f : f);
+  return v > zero ? -mag : (v < zero ? mag : zero);
+}
+}  // namespace
+
+void integrate(Particles& p, const IntegratorInput& in, std::vector<Rec4>& disp,
+               IntegratorSums& out) {
+  const double dt = in.dt;
+  const std::size_t n = p.size();
+  const Pack ratio{in.ratio.x(), in.ratio.y(), in.ratio.z(), 1.0};  // radius keeps its value
+  const Pack zero{0, 0, 0, 0};
+  double ke = 0, local = 0, dash = 0, max2 = 0, unbalanced = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pack f = load(p.f[i]), t = load(p.t[i]), v = load(p.v[i]), w = load(p.w[i]);
+    Pack fl = zero, tl = zero;
+    if (in.alpha > 0) {
+      fl = local_damping(f, v, in.alpha);
+      tl = local_damping(t, w, in.alpha);
+    }
+    const Pack v_new = v + (f + fl) * (p.inv_m[i] * dt);
+    const Pack w_new = w + (t + tl) * (p.inv_I[i] * dt);
+    const Pack vbar = 0.5 * (v + v_new);
+    const Pack wbar = 0.5 * (w + w_new);
+    ke += 0.5 * (p.m[i] * dot3(vbar, vbar) + dot3(wbar, wbar) / p.inv_I[i]);
+    local -= (dot3(fl, vbar) + dot3(tl, wbar)) * dt;
+    if (in.fd) dash += dot3(load(in.fd[i]), vbar);
+    if (in.td) dash += dot3(load(in.td[i]), wbar);
+    unbalanced += std::sqrt(dot3(f, f));
+    if (in.vbar) {
+      store(in.vbar[i], vbar);
+      store(in.wbar[i], wbar);
+    }
+    store(p.v[i], v_new);
+    store(p.w[i], w_new);
+    const Pack dx = v_new * dt;
+    store(p.x[i], load(p.x[i]) * ratio + dx);
+    const Pack di = load(disp[i]) + dx;
+    store(disp[i], di);
+    max2 = std::max(max2, dot3(di, di));
+  }
+  out.kinetic = ke;
+  out.local_absorbed = local;
+  out.dashpot_power = dash;
+  out.max_disp2 = max2;
+  out.mean_unbalanced_force = n ? unbalanced / double(n) : 0.0;
+}
+
+}  // namespace liq::dem

@@ -1,0 +1,77 @@
+#pragma once
+// Incremental linear shear spring with a Coulomb limit, PFC linear model (DESIGN.md section 3):
+//   Fs <- R*Fs - ks*dus,    |Fs| <= mu * Fn_spring,
+// R rotates the old force into the current tangent plane (the normal's change and the pair's
+// common spin about it), dus is the tangential displacement of the contact points this step.
+// When the trial force exceeds the limit it is scaled back and the excess stored energy,
+// (|Fs_trial|^2 - |Fs|^2)/(2 ks), is booked as slip (frictional) work.
+// ks per contact (N/m), or ks = kn/kappa (kappa = kn/ks, for the contact-modulus form).
+// History: the shear force on particle j (3 values), odd under i <-> j.
+#include <vector>
+
+#include "dem/contact_model.hpp"
+#include "dem/lanes.hpp"
+#include "dem/models/law_params.hpp"
+#include "dem/pair_coefficients.hpp"
+
+namespace liq::dem {
+
+struct CoulombTangential {
+  static constexpr Slot kSlot = Slot::tangential;
+  static constexpr const char* kName = "coulomb";
+  static constexpr int history_size() { return 3; }
+  static std::vector<ParamInfo> parameters() {
+    return {{"ks", "N/m", 0.0, 1e15, 0.0, false, "shear stiffness per contact"},
+            {"kappa", "1", 0.0, 1e6, 0.0, false, "normal-to-shear stiffness ratio kn/ks"},
+            {"mu", "1", 0.0, 100.0, 0.5, false, "Coulomb friction coefficient"}};
+  }
+  explicit CoulombTangential(const LawParams& p);
+  CoulombTangential(double ks_per_contact, double kn_over_ks, double friction);
+
+  double ks = 0;     // N/m, used when > 0
+  double kappa = 0;  // kn/ks, used when ks == 0
+  double mu = 0.5;
+
+  void fill(PairCoefficients& c) const { c.ks = ks > 0 ? ks : c.kn / kappa; }
+
+  template <class T>
+  LIQ_INLINE TangentialResult<T> compute(const Coeff<T>& c, const T& fn_spring, const V3<T>& n,
+                              const V3<T>& dus, const T& twist, T* h) const {
+    const T zero = splat<T>(0), one = splat<T>(1);
+    V3<T> fs{h[0], h[1], h[2]};
+    const T old2 = dot(fs, fs);
+    // Rotate into the new tangent plane, keeping the magnitude (a rotation, not a loss).
+    fs = fs - dot(fs, n) * n;
+    fs = fs + twist * cross(n, fs);
+    const T new2 = dot(fs, fs);
+    // Rescale to the old magnitude: sqrt(1 + e) with e = old2/new2 - 1 of order (w*dt)^2, by
+    // its series, exact to round-off (error e^3/16 < 1e-16) while |e| < 1e-5, else sqrt.
+    const T e = old2 / (new2 > zero ? new2 : one) - one;
+    T rescale = one + e * (0.5 - 0.125 * e);
+    const auto big = (e > splat<T>(1e-5)) | (e < splat<T>(-1e-5));
+    if (any_lane(big)) rescale = big ? lane_sqrt(one + e) : rescale;
+    fs = rescale * fs;
+    fs = fs - c.ks * dus;
+    const T limit = mu * fn_spring;
+    const T f2 = dot(fs, fs);
+    TangentialResult<T> out;
+    out.sliding = f2 > limit * limit;
+    out.fs = fs;
+    out.slip = zero;
+    if (any_lane(out.sliding)) {  // rare in a quasi-static packing: skip the divisions
+      const T safe = out.sliding ? f2 : one;
+      out.fs = (out.sliding ? limit / lane_sqrt(safe) : one) * fs;
+      out.slip = out.sliding ? 0.5 * (safe - limit * limit) / c.ks : zero;
+    }
+    h[0] = out.fs.x;
+    h[1] = out.fs.y;
+    h[2] = out.fs.z;
+    return out;
+  }
+  template <class T>
+  LIQ_INLINE static T energy(const Coeff<T>& c, const T* h) {
+    return 0.5 * (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]) / c.ks;
+  }
+};
+
+}  // namespace liq::dem

@@ -1,0 +1,288 @@
+#pragma once
+// The contact loop of the engine, written once for any combination of laws and any lane type
+// (one contact, or four side by side; lanes.hpp). Per contact, in the fixed slot order of
+// DESIGN.md section 3:
+//   geometry -> normal spring -> normal dashpot -> clip -> tangential(Fn_spring)
+//   -> shear dashpot (off while sliding) -> rolling(Fn_spring)
+// Kinematics use the half-step velocities v(t - dt/2), i.e. the motion that led from t - dt to
+// t, so the shear spring integrates the real displacement of the contact points. In a
+// periodic cell the relative velocity includes the affine part rate_prev * l.
+// Besides forces it accumulates the slip work, on request the contact virial sum F (x) l
+// (Love-Weber stress), and with dashpots the dashpot forces per particle, which the
+// integrator dots with the whole-step velocity to book the exact dashpot work.
+#include <type_traits>
+
+#include "dem/contact_model.hpp"
+#include "dem/lanes.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/types.hpp"
+
+namespace liq::dem {
+
+struct KernelContext {
+  Vec3 L = Vec3::Zero();       // periodic cell lengths (zero without a cell), m
+  Vec3 rate = Vec3::Zero();    // affine strain rate of the step just taken, 1/s
+  double dt = 0;               // s
+  bool virial = false;         // accumulate the contact virial
+  Rec4* fd = nullptr;          // dashpot force per particle (when dashpots are on)
+  Rec4* td = nullptr;          // dashpot torque per particle (when a shear dashpot is on)
+};
+
+struct ForceSums {
+  double slip = 0;                     // J, this step
+  bool has_virial = false;             // virial below was accumulated this step
+  Mat3 virial = Mat3::Zero();          // sum over contacts of F_a l_b, N m
+  Vec3 dashpot_virial = Vec3::Zero();  // diagonal of the same sum for dashpot forces only
+};
+
+// Forwarders that reach a law through its slot interface (one contact at a time), for laws the
+// dispatcher has no compiled instance of.
+struct AnyNormal {
+  const NormalSlotLaw* law;
+  double force(const Coeff<double>& c, double d) const { return law->force(c, d); }
+};
+struct AnyDamping {
+  const DampingSlotLaw* law;
+  double normal(const Coeff<double>& c, double vn) const { return law->normal(c, vn); }
+  double clip(double fn) const { return law->clip(fn); }
+  V3<double> shear(const Coeff<double>& c, const V3<double>& vt) const {
+    return law->shear(c, vt);
+  }
+};
+struct AnyTangential {
+  const TangentialSlotLaw* law;
+  int history_size() const { return law->history_size(); }
+  TangentialResult<double> compute(const Coeff<double>& c, double fn, const V3<double>& n,
+                                   const V3<double>& dus, double twist, double* h) const {
+    return law->compute(c, fn, n, dus, twist, h);
+  }
+};
+struct AnyRolling {
+  static constexpr bool kActive = true;
+  const RollingSlotLaw* law;
+  int history_size() const { return law->history_size(); }
+  RollingResult<double> compute(const Coeff<double>& c, double fn, const V3<double>& n,
+                                const V3<double>& dtheta, double* h) const {
+    return law->compute(c, fn, n, dtheta, h);
+  }
+};
+
+template <class N, class D, class Tg, class R>
+struct Laws {  // copies: laws are small value types
+  using Rolling = R;
+  N normal;
+  D damping;
+  Tg tangential;
+  R rolling;
+  // History values per contact, known at compile time for concrete laws (-1: ask at run time).
+  static constexpr int static_history() {
+    if constexpr (requires { std::integral_constant<int, Tg::history_size()>{}; } &&
+                  requires { std::integral_constant<int, R::history_size()>{}; })
+      return Tg::history_size() + R::history_size();
+    else
+      return -1;
+  }
+};
+
+template <class T>
+struct ContactOut {
+  V3<T> force;       // total force on j (or on the wall), N
+  V3<T> tangent;     // its tangential part (springs and dashpot), N
+  V3<T> moment;      // rolling moment on j, N m
+  V3<T> dash;        // dashpot part of `force`, N
+  V3<T> dash_shear;  // shear dashpot force, N
+  T fn;              // total normal force along n, N
+  T slip;            // J
+};
+
+// One contact (or a pack of them) given its geometry: overlap d > 0 where `touch`, unit
+// normal n from i to j, relative velocity of j's contact point against i's, and the spins.
+// Lanes without contact come out with zero force and zero history.
+template <bool kNormalDash, bool kShearDash, class T, class Lw>
+LIQ_INLINE ContactOut<T> contact_response(const Lw& laws, const Coeff<T>& c, const T& d,
+                                      const V3<T>& n, const V3<T>& vrel, const V3<T>& spin_sum,
+                                      const V3<T>& dspin, double dt, T* h, int history_size,
+                                      const MaskOf<T>& touch) {
+  const T zero = splat<T>(0);
+  ContactOut<T> o;
+  const T vn = dot(vrel, n);
+  const V3<T> vt = vrel - vn * n;
+  const T fs = laws.normal.force(c, d);
+  T fn = fs;
+  if constexpr (kNormalDash) fn = laws.damping.clip(fs + laws.damping.normal(c, vn));
+  const auto tg = laws.tangential.compute(c, fs, n, dt * vt, (0.5 * dt) * dot(spin_sum, n), h);
+  V3<T> tangent = tg.fs;
+  o.dash_shear = zero3<T>();
+  if constexpr (kShearDash) {
+    o.dash_shear = select(tg.sliding, zero3<T>(), laws.damping.shear(c, vt));
+    tangent = tangent + o.dash_shear;
+  }
+  const auto ro = laws.rolling.compute(c, fs, n, dt * dspin, h + laws.tangential.history_size());
+  for (int q = 0; q < history_size; ++q) h[q] = touch ? h[q] : zero;
+  o.fn = touch ? fn : zero;
+  o.tangent = select(touch, tangent, zero3<T>());
+  o.moment = select(touch, ro.moment, zero3<T>());
+  o.dash_shear = select(touch, o.dash_shear, zero3<T>());
+  o.force = o.fn * n + o.tangent;
+  o.dash = (o.fn - (touch ? fs : zero)) * n + o.dash_shear;
+  o.slip = touch ? tg.slip + ro.slip : zero;
+  return o;
+}
+
+template <class T>
+inline MaskOf<T> valid_lanes(std::size_t k, std::size_t count);
+template <>
+inline bool valid_lanes<double>(std::size_t, std::size_t) {
+  return true;
+}
+template <>
+inline PackMask valid_lanes<Pack>(std::size_t k, std::size_t count) {
+  const double left = double(count - k);
+  return Pack{0, 1, 2, 3} < splat<Pack>(left);
+}
+
+// Adds the contact's force F (on j; -F on i), torques -r_i*q - M on i and M - r_j*q on j
+// (q = n x tangential force, M the rolling moment on j), and the dashpot force D and torque
+// arm qd into the particle records.
+template <bool kDash, bool kShearDash, bool kMoment>
+LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const std::uint32_t* I,
+                             const std::uint32_t* J, const V3<double>& F, const V3<double>& q,
+                             const V3<double>& M, const V3<double>& D, const V3<double>& qd) {
+  const double ri = p.radius(I[0]), rj = p.radius(J[0]);
+  add_record(p.f[I[0]], -F);
+  add_record(p.f[J[0]], F);
+  add_record(p.t[I[0]], kMoment ? -(ri * q) - M : -(ri * q));
+  add_record(p.t[J[0]], kMoment ? M - rj * q : -(rj * q));
+  if constexpr (kDash) {
+    add_record(ctx.fd[I[0]], -D);
+    add_record(ctx.fd[J[0]], D);
+  }
+  if constexpr (kShearDash) {
+    add_record(ctx.td[I[0]], -(ri * qd));
+    add_record(ctx.td[J[0]], -(rj * qd));
+  }
+}
+template <bool kDash, bool kShearDash, bool kMoment>
+LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const std::uint32_t* I,
+                             const std::uint32_t* J, const V3<Pack>& F, const V3<Pack>& q,
+                             const V3<Pack>& M, const V3<Pack>& D, const V3<Pack>& qd) {
+  Pack f4[4], q4[4], m4[4], d4[4], qd4[4];
+  lanes_to_records(F, f4);
+  lanes_to_records(q, q4);
+  if constexpr (kMoment) lanes_to_records(M, m4);
+  if constexpr (kDash) lanes_to_records(D, d4);
+  if constexpr (kShearDash) lanes_to_records(qd, qd4);
+  for (int k = 0; k < kPackWidth; ++k) {
+    const std::uint32_t i = I[k], j = J[k];
+    const Pack ri = splat<Pack>(p.radius(i)), rj = splat<Pack>(p.radius(j));
+    add_record(p.f[i], -f4[k]);
+    add_record(p.f[j], f4[k]);
+    if constexpr (kMoment) {
+      add_record(p.t[i], -(ri * q4[k]) - m4[k]);
+      add_record(p.t[j], m4[k] - rj * q4[k]);
+    } else {
+      add_record(p.t[i], -(ri * q4[k]));
+      add_record(p.t[j], -(rj * q4[k]));
+    }
+    if constexpr (kDash) {
+      add_record(ctx.fd[i], -d4[k]);
+      add_record(ctx.fd[j], d4[k]);
+    }
+    if constexpr (kShearDash) {
+      add_record(ctx.td[i], -(ri * qd4[k]));
+      add_record(ctx.td[j], -(rj * qd4[k]));
+    }
+  }
+}
+
+template <class T, bool kNormalDash, bool kShearDash, class Lw>
+void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particles& p,
+                 ForceSums& sums) {
+  constexpr std::size_t W = std::is_same_v<T, double> ? 1 : kPackWidth;
+  const T zero = splat<T>(0);
+  const std::size_t cap = pl.capacity();
+  constexpr int kH = Lw::static_history();
+  const int H = kH >= 0 ? kH : pl.stride;  // a constant for compiled laws: h[] stays in registers
+  const bool periodic = ctx.L.x() > 0;
+  const bool deforming = ctx.rate.any();
+  const V3<T> rate = splat3<T>(ctx.rate), L = splat3<T>(ctx.L);
+  const double dt = ctx.dt;
+  T slip = zero;
+  T vir[9] = {zero, zero, zero, zero, zero, zero, zero, zero, zero};
+  V3<T> dvir = zero3<T>();
+
+  for (std::size_t k = 0; k < pl.count; k += W) {
+    const std::uint32_t* I = &pl.i[k];
+    const std::uint32_t* J = &pl.j[k];
+    V3<T> xi, xj;
+    T ri, rj;
+    load_records(p.x.data(), I, xi, ri);
+    load_records(p.x.data(), J, xj, rj);
+    V3<T> l = xj - xi;
+    if (periodic) {
+      l.x = l.x + load_lanes(&pl.image_x[k], zero) * L.x;
+      l.y = l.y + load_lanes(&pl.image_y[k], zero) * L.y;
+      l.z = l.z + load_lanes(&pl.image_z[k], zero) * L.z;
+    }
+    const T r2 = dot(l, l);
+    const T rs = ri + rj;
+    const auto touch = (r2 < rs * rs) & valid_lanes<T>(k, pl.count);
+    if (!any_lane(touch)) {
+      // Contact(s) just ended, or never began: the springs forget.
+      bool was = false;
+      for (std::size_t q = 0; q < W; ++q) was = was || pl.overlap[k + q] > 0;
+      if (was) {
+        for (std::size_t q = 0; q < W; ++q) {
+          pl.overlap[k + q] = pl.fn[k + q] = 0;
+          for (int s = 0; s < H; ++s) pl.history[s * cap + k + q] = 0;
+        }
+      }
+      continue;
+    }
+    const T dist = lane_sqrt(touch ? r2 : splat<T>(1));
+    const V3<T> n = select(touch, (1.0 / dist) * l, zero3<T>());
+    const T d = touch ? rs - dist : zero;
+    V3<T> vi, vj, wi, wj;
+    T pad;
+    load_records(p.v.data(), I, vi, pad);
+    load_records(p.v.data(), J, vj, pad);
+    load_records(p.w.data(), I, wi, pad);
+    load_records(p.w.data(), J, wj, pad);
+    V3<T> vrel = vj - vi - cross(ri * wi + rj * wj, n);
+    if (deforming) vrel = vrel + V3<T>{rate.x * l.x, rate.y * l.y, rate.z * l.z};
+    vrel = select(touch, vrel, zero3<T>());  // lanes out of contact stay still: no false slip
+    const Coeff<T> c{load_lanes(&pl.kn[k], zero), load_lanes(&pl.ks[k], zero),
+                     load_lanes(&pl.cn[k], zero), load_lanes(&pl.cs[k], zero),
+                     load_lanes(&pl.kr[k], zero), load_lanes(&pl.rbar[k], zero)};
+    T h[kMaxHistory];
+    for (int s = 0; s < H; ++s) h[s] = load_lanes(&pl.history[s * cap + k], zero);
+    const auto o = contact_response<kNormalDash, kShearDash>(laws, c, d, n, vrel, wi + wj,
+                                                            wj - wi, dt, h, H, touch);
+    for (int s = 0; s < H; ++s) store_lanes(&pl.history[s * cap + k], h[s]);
+    store_lanes(&pl.fn[k], o.fn);
+    store_lanes(&pl.overlap[k], d);
+    slip = slip + o.slip;
+
+    // Scatter: force on j, its reaction on i; torques from the tangential force and the rolling
+    // moment; dashpot forces for the ledger. One transpose per quantity, then one pass per lane.
+    const V3<T> q = cross(n, o.tangent);
+    const V3<T> qd = kShearDash ? cross(n, o.dash_shear) : zero3<T>();
+    if (ctx.virial && (kNormalDash || kShearDash))
+      dvir = dvir + V3<T>{o.dash.x * l.x, o.dash.y * l.y, o.dash.z * l.z};
+    scatter_pair<kNormalDash || kShearDash, kShearDash, Lw::Rolling::kActive>(p, ctx, I, J, o.force, q,
+                                                                   o.moment, o.dash, qd);
+    if (ctx.virial) {
+      const T F[3] = {o.force.x, o.force.y, o.force.z};
+      const T B[3] = {l.x, l.y, l.z};
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) vir[3 * a + b] = vir[3 * a + b] + F[a] * B[b];
+    }
+  }
+  sums.slip += sum_lanes(slip);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) sums.virial(a, b) += sum_lanes(vir[3 * a + b]);
+  sums.dashpot_virial += Vec3(sum_lanes(dvir.x), sum_lanes(dvir.y), sum_lanes(dvir.z));
+}
+
+}  // namespace liq::dem

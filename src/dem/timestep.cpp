@@ -1,0 +1,55 @@
+#include "dem/timestep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace liq::dem {
+
+double stable_timestep(const Particles& p, const PairList& pl, const std::vector<WallContacts>& wc,
+                       const std::vector<Wall>& walls, const Vec3& L, const ContactModel& pm,
+                       const ContactModel& wm) {
+  const std::size_t n = p.size();
+  std::vector<double> k_trans(n, 0.0), k_rot(n, 0.0);
+  auto add = [&](std::size_t i, double kn, double ks, double kr) {
+    k_trans[i] += kn + ks;
+    k_rot[i] += ks * p.radius(i) * p.radius(i) + kr;
+  };
+  for (std::size_t k = 0; k < pl.count; ++k) {
+    const std::uint32_t i = pl.i[k], j = pl.j[k];
+    const Vec3 image(pl.image_x[k] * L.x(), pl.image_y[k] * L.y(), pl.image_z[k] * L.z());
+    const double rs = p.radius(i) + p.radius(j);
+    if ((p.position(j) + image - p.position(i)).squaredNorm() >= rs * rs) continue;
+    add(i, pl.kn[k], pl.ks[k], pl.kr[k]);
+    add(j, pl.kn[k], pl.ks[k], pl.kr[k]);
+  }
+  for (std::size_t w = 0; w < wc.size(); ++w)
+    for (std::size_t k = 0; k < wc[w].count; ++k) {
+      const std::uint32_t i = wc[w].i[k];
+      double d;
+      if (const auto* pw = std::get_if<PlaneWall>(&walls[w].shape))
+        d = p.radius(i) - (p.position(i) - pw->point).dot(pw->normal);
+      else {
+        const auto& cy = std::get<CylinderWall>(walls[w].shape);
+        d = std::hypot(p.x[i].a[0] - cy.centre.x(), p.x[i].a[1] - cy.centre.y()) + p.radius(i) -
+            cy.radius;
+      }
+      if (d > 0) add(i, wc[w].kn[k], wc[w].ks[k], wc[w].kr[k]);
+    }
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (k_trans[i] == 0.0) {
+      PairCoefficients c = pm.coefficients(p.radius(i), p.radius(i), p.m[i], p.m[i]);
+      if (!walls.empty()) {
+        const PairCoefficients cw = wm.coefficients(p.radius(i), 0.0, p.m[i], 0.0);
+        if (cw.kn + cw.ks > c.kn + c.ks) c = cw;
+      }
+      add(i, c.kn, c.ks, c.kr);
+    }
+    dt = std::min(dt, std::sqrt(p.m[i] / k_trans[i]));
+    if (k_rot[i] > 0) dt = std::min(dt, std::sqrt(1.0 / (p.inv_I[i] * k_rot[i])));
+  }
+  return dt;
+}
+
+}  // namespace liq::dem

@@ -1,0 +1,120 @@
+#include "lab/dense_packing.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "dem/models/registry.hpp"
+#include "dem/system.hpp"
+#include "stats/random.hpp"
+
+namespace liq::lab {
+namespace {
+using dem::Vec3;
+
+// Random sequential addition in a periodic cube: no overlaps at the start.
+std::vector<Vec3> random_addition(const std::vector<double>& r, double L, stats::Random& rng) {
+  double rmax = 0;
+  for (double x : r) rmax = std::max(rmax, x);
+  const int nc = std::max(1, int(L / (2 * rmax)));
+  const double w = L / nc;
+  std::unordered_map<long, std::vector<std::size_t>> grid;
+  auto key = [&](int a, int b, int c) {
+    auto m = [&](int q) { return ((q % nc) + nc) % nc; };
+    return (long(m(c)) * nc + m(b)) * nc + m(a);
+  };
+  std::vector<Vec3> x(r.size());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    for (int attempt = 0;; ++attempt) {
+      if (attempt > 100000)
+        throw std::runtime_error("dense packing: random addition found no room; lower start_fraction");
+      const Vec3 p(rng.uniform(0, L), rng.uniform(0, L), rng.uniform(0, L));
+      const int ca = int(p.x() / w), cb = int(p.y() / w), cc = int(p.z() / w);
+      bool free = true;
+      for (int a = -1; a <= 1 && free; ++a)
+        for (int b = -1; b <= 1 && free; ++b)
+          for (int c = -1; c <= 1 && free; ++c) {
+            auto it = grid.find(key(ca + a, cb + b, cc + c));
+            if (it == grid.end()) continue;
+            for (std::size_t j : it->second) {
+              Vec3 d = x[j] - p;
+              for (int q = 0; q < 3; ++q) d[q] -= L * std::round(d[q] / L);
+              if (d.norm() < r[i] + r[j]) {
+                free = false;
+                break;
+              }
+            }
+          }
+      if (!free) continue;
+      x[i] = p;
+      grid[key(ca, cb, cc)].push_back(i);
+      break;
+    }
+  }
+  return x;
+}
+}  // namespace
+
+io::SpherePacking make_dense_packing(const DensePackingSpec& s, DensePackingReport* report) {
+  if (s.particles < 2 || !(s.r_min > 0) || !(s.r_max >= s.r_min) || !(s.solid_fraction > 0) ||
+      !(s.solid_fraction < 0.74) || !(s.start_fraction < s.solid_fraction))
+    throw std::invalid_argument("dense packing: need >= 2 particles, 0 < r_min <= r_max, "
+                                "start_fraction < solid_fraction < 0.74");
+  stats::Random rng(s.seed);
+  std::vector<double> r(s.particles);
+  double v_solid = 0;
+  for (auto& x : r) {
+    x = rng.uniform(s.r_min, s.r_max);
+    v_solid += 4.0 / 3.0 * std::numbers::pi * x * x * x;
+  }
+  const double L0 = std::cbrt(v_solid / s.start_fraction);
+  const auto x = random_addition(r, L0, rng);
+
+  dem::ContactModelSpec spec;
+  spec.normal.params.values["kn"] = s.kn;
+  spec.tangential.params.values["ks"] = s.kn;
+  spec.tangential.params.values["mu"] = s.mu;
+  spec.damping.params.values["beta_n"] = 0.3;
+  auto model = dem::make_contact_model(spec);
+  dem::System sys(model, model);
+  sys.set_periodic_cell(Vec3::Constant(L0));
+  for (std::size_t i = 0; i < r.size(); ++i) sys.add_particle(x[i], r[i], s.density);
+  sys.set_local_damping(0.7);
+  sys.prepare();
+
+  long steps = 0;
+  auto fraction = [&] { return v_solid / sys.cell()->volume(); };
+  while (fraction() < s.solid_fraction) {
+    // Strain increment per step fixed, so the protocol does not depend on the stiffness.
+    const double last = std::log(std::cbrt(fraction() / s.solid_fraction));  // < 0
+    const double de = std::max(-s.strain_per_step, last);
+    sys.cell()->rate = Vec3::Constant(de / sys.dt());
+    sys.step();
+    ++steps;
+  }
+  sys.cell()->rate = Vec3::Zero();
+  for (int k = 0; k < 2000; ++k, ++steps) sys.step();
+
+  io::SpherePacking out;
+  const auto& p = sys.particles();
+  out.lo = Vec3::Zero();
+  out.hi = sys.cell()->L;
+  out.x.resize(p.size());
+  out.r.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {  // back to insertion order, wrapped into the box
+    Vec3 xi = p.position(i);
+    for (int a = 0; a < 3; ++a) xi[a] -= std::floor(xi[a] / out.hi[a]) * out.hi[a];
+    out.x[p.id[i]] = xi;
+    out.r[p.id[i]] = p.radius(i);
+  }
+  if (report) {
+    long c = 0;
+    for (std::size_t k = 0; k < sys.pairs().count; ++k) c += sys.pairs().touching(k);
+    report->steps = steps;
+    report->coordination = 2.0 * double(c) / double(p.size());
+  }
+  return out;
+}
+
+}  // namespace liq::lab

@@ -1,0 +1,19 @@
+# GoogleTest suites under ctest: unit/, physics/ (closed forms, published numbers),
+# integration/ (whole commands, MPI). Each file is one executable, so ctest can run them in
+# parallel and a failure names the file.
+include(GoogleTest)
+function(liq_test_dir dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${dir}_${name} ${src})
+    target_link_libraries(${dir}_${name} PRIVATE liq_lab liq_io liq_dem GTest::gtest_main)
+    target_compile_definitions(${dir}_${name} PRIVATE LIQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                      LIQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    add_test(NAME ${dir}/${name} COMMAND ${dir}_${name})
+    set_tests_properties(${dir}/${name} PROPERTIES LABELS ${dir} TIMEOUT 1200)
+  endforeach()
+endfunction()
+liq_test_dir(unit)
+liq_test_dir(physics)
+liq_test_dir(integration)
