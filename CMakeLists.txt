@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # floating-point contraction, so a binary gives the same bits on every run. -fno-math-errno
 # lets sqrt stay a single (vector) instruction; nothing here reads errno after math calls.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
+# An Eigen vector left uninitialised reads NaN instead of stack garbage, so such a bug fails
+# loudly (and identically on every run) instead of silently changing results.
+add_compile_definitions(EIGEN_INITIALIZE_MATRICES_BY_NAN)
 # The contact loop runs four contacts per SIMD instruction: AVX2 (x86-64-v3) by default, which
 # any x86 machine of the last decade has and valgrind understands; LIQ_MARCH=native gains ~5%.
 set(LIQ_MARCH "x86-64-v3" CACHE STRING "value of -march (empty: compiler default)")

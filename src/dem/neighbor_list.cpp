@@ -152,7 +152,12 @@ void NeighborSearch::build(Particles& p, const PeriodicCell* cell, const std::ve
   }
 
   // Candidate pairs, by owner.
-  const auto shift = cell ? cell->shifts() : std::array<Vec3, 27>{};
+  // Without a cell every image is the particle itself (Eigen vectors are not zeroed by {}).
+  std::array<Vec3, 27> shift;
+  if (cell)
+    shift = cell->shifts();
+  else
+    shift.fill(Vec3::Zero());
   std::vector<std::uint32_t> pi, pj;
   std::vector<std::uint8_t> code_of;
   pi.reserve(pairs.count + n);

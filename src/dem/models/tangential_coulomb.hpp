@@ -3,8 +3,9 @@
 //   Fs <- R*Fs - ks*dus,    |Fs| <= mu * Fn_spring,
 // R rotates the old force into the current tangent plane (the normal's change and the pair's
 // common spin about it), dus is the tangential displacement of the contact points this step.
-// When the trial force exceeds the limit it is scaled back and the excess stored energy,
-// (|Fs_trial|^2 - |Fs|^2)/(2 ks), is booked as slip (frictional) work.
+// When the trial force exceeds the limit it is scaled back; the slip displacement is then
+// d_slip = (Fs_new - Fs_trial)/ks and the frictional work, as PFC books it,
+// -(Fs_old + Fs_new)/2 . d_slip (zero without a force: mu = 0 dissipates nothing).
 // ks per contact (N/m), or ks = kn/kappa (kappa = kn/ks, for the contact-modulus form).
 // History: the shear force on particle j (3 values), odd under i <-> j.
 #include <vector>
@@ -46,22 +47,24 @@ struct CoulombTangential {
     const T new2 = dot(fs, fs);
     // Rescale to the old magnitude: sqrt(1 + e) with e = old2/new2 - 1 of order (w*dt)^2, by
     // its series, exact to round-off (error e^3/16 < 1e-16) while |e| < 1e-5, else sqrt.
-    const T e = old2 / (new2 > zero ? new2 : one) - one;
+    const auto rotated = new2 > zero;  // no history: nothing to rescale
+    const T e = rotated ? old2 / (rotated ? new2 : one) - one : zero;
     T rescale = one + e * (0.5 - 0.125 * e);
     const auto big = (e > splat<T>(1e-5)) | (e < splat<T>(-1e-5));
     if (any_lane(big)) rescale = big ? lane_sqrt(one + e) : rescale;
     fs = rescale * fs;
-    fs = fs - c.ks * dus;
+    const V3<T> trial = fs - c.ks * dus;
     const T limit = mu * fn_spring;
-    const T f2 = dot(fs, fs);
+    const T f2 = dot(trial, trial);
     TangentialResult<T> out;
     out.sliding = f2 > limit * limit;
-    out.fs = fs;
+    out.fs = trial;
     out.slip = zero;
     if (any_lane(out.sliding)) {  // rare in a quasi-static packing: skip the divisions
       const T safe = out.sliding ? f2 : one;
-      out.fs = (out.sliding ? limit / lane_sqrt(safe) : one) * fs;
-      out.slip = out.sliding ? 0.5 * (safe - limit * limit) / c.ks : zero;
+      out.fs = (out.sliding ? limit / lane_sqrt(safe) : one) * trial;
+      const T work = -0.5 * dot(fs + out.fs, out.fs - trial) / c.ks;
+      out.slip = out.sliding ? work : zero;
     }
     h[0] = out.fs.x;
     h[1] = out.fs.y;

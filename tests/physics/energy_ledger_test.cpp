@@ -1,0 +1,149 @@
+// The energy ledger balances (issue 2, item 4): with damping and friction on, a packing
+// deformed by its boundary satisfies
+//   boundary work = d(kinetic + strain) + slip + damping
+// within 0.5% of the sum of |increments| of the boundary work. Dashpot work is booked against
+// whole-step velocities (exact for the central-difference update) and slip as the elastic energy
+// removed by the Coulomb cap, so what remains is the integrator's own O(dt^2) error; 0.5% is
+// the issue's bound. Cases: a periodic cell under unequal strain rates (dashpots, friction; then
+// local damping too) and walls (a box with a moving plate; a cylinder whose radius shrinks).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "lab/dense_packing.hpp"
+#include "support/dem_fixtures.hpp"
+
+namespace liq::test {
+namespace {
+using dem::Vec3;
+
+io::SpherePacking packing(double fraction) {
+  lab::DensePackingSpec spec;
+  spec.particles = 500;
+  spec.seed = 3;
+  spec.solid_fraction = fraction;
+  return lab::make_dense_packing(spec, nullptr);
+}
+
+void expect_balanced(const dem::System& s, const char* what) {
+  const auto l = s.ledger();
+  const double rel = std::abs(l.balance_error()) / l.boundary_work_abs;
+  std::printf("%-34s W=%.4g |dW|=%.4g dKE=%.3g dU=%.4g slip=%.4g dash=%.4g local=%.4g err=%.2e\n",
+              what, l.boundary_work, l.boundary_work_abs, l.kinetic - l.kinetic0,
+              l.strain - l.strain0, l.slip, l.damping_dashpot, l.damping_local, rel);
+  EXPECT_GT(l.boundary_work_abs, 0);
+  EXPECT_LT(rel, 0.005) << what;
+}
+
+void periodic_case(double alpha, const char* what) {
+  const auto pk = packing(0.62);
+  const auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full"});
+  dem::System s(model, model);
+  s.set_periodic_cell(pk.size());
+  for (std::size_t i = 0; i < pk.r.size(); ++i) s.add_particle(pk.x[i] - pk.lo, pk.r[i], 2640);
+  s.set_local_damping(alpha);
+  s.step();
+  s.reset_ledger();  // the ledger starts after preparation
+  const long steps = 20000;
+  const double strain = 0.02;  // compress x, extend y a little, hold z
+  for (long k = 0; k < steps; ++k) {
+    const double rate = strain / (steps * s.dt());
+    s.cell()->rate = Vec3(-rate, 0.3 * rate, 0.0);
+    s.step();
+  }
+  expect_balanced(s, what);
+  EXPECT_GT(s.ledger().slip, 0);
+  EXPECT_GT(s.ledger().damping_dashpot, 0);
+}
+
+TEST(EnergyLedger, PeriodicCellDashpotsAndFriction) { periodic_case(0.0, "periodic, dashpots+friction"); }
+TEST(EnergyLedger, PeriodicCellAllDamping) { periodic_case(0.7, "periodic, dashpots+local+friction"); }
+
+TEST(EnergyLedger, WallsBoxAndCylinder) {
+  const auto pk = packing(0.60);
+  const auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full"});
+  const auto wall_model = linear_model({3e8, 3e8, 0.3, 0.3, 0.3, "full"});
+  for (int geometry = 0; geometry < 2; ++geometry) {
+    dem::System s(model, wall_model);
+    const Vec3 L = pk.size();
+    const Vec3 c = 0.5 * L;
+    std::size_t mover = 0;
+    if (geometry == 0) {  // box of six planes, the top one moves down
+      for (int a = 0; a < 3; ++a)
+        for (int side = 0; side < 2; ++side) {
+          dem::Wall w;
+          Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
+          point[a] = side ? L[a] : 0.0;
+          normal[a] = side ? -1.0 : 1.0;
+          w.shape = dem::PlaneWall{point, normal};
+          const std::size_t k = s.add_wall(w);
+          if (a == 2 && side == 1) mover = k;
+        }
+    } else {  // cylinder of radius L/2 with bottom and top plates; the radius shrinks
+      dem::Wall cyl;
+      cyl.shape = dem::CylinderWall{Vec3(c.x(), c.y(), 0), 0.5 * L.x()};
+      mover = s.add_wall(cyl);
+      for (int side = 0; side < 2; ++side) {
+        dem::Wall w;
+        w.shape = dem::PlaneWall{Vec3(0, 0, side ? L.z() : 0.0), Vec3(0, 0, side ? -1.0 : 1.0)};
+        s.add_wall(w);
+      }
+    }
+    for (std::size_t i = 0; i < pk.r.size(); ++i) {
+      const Vec3 x = pk.x[i] - pk.lo;
+      const double r = pk.r[i];
+      const bool inside = geometry == 0
+                              ? (x.array() > r).all() && (x.array() < (L.array() - r)).all()
+                              : std::hypot(x.x() - c.x(), x.y() - c.y()) < 0.5 * L.x() - r &&
+                                    x.z() > r && x.z() < L.z() - r;
+      if (inside) s.add_particle(x, r, 2640);  // no particle starts inside a wall
+    }
+    // Preparation: the walls cut a loose specimen (solid fraction ~0.45) out of the packing.
+    // With local damping the mover closes in fast over 22% of the height, then slowly until the
+    // load, averaged over 2000 steps, passes 100 kPa (the specimen has jammed); then it holds
+    // still and the specimen comes to rest.
+    auto& w = s.walls()[mover];
+    auto set_speed = [&](double v) {
+      if (auto* p = std::get_if<dem::PlaneWall>(&w.shape)) p->velocity = Vec3(0, 0, -v);
+      if (auto* cy = std::get_if<dem::CylinderWall>(&w.shape)) cy->radial_velocity = -0.5 * v;
+    };
+    auto load = [&] {  // Pa, on the mover
+      if (geometry == 0) return w.force.z() / (L.x() * L.y());
+      const double radius = std::get<dem::CylinderWall>(w.shape).radius;
+      return w.radial_force / (2 * std::numbers::pi * radius * L.z());
+    };
+    s.set_local_damping(0.7);
+    s.prepare();  // lists and the step
+    const long fast = long(0.22 * L.z() / (2.0 * s.dt()));
+    for (long k = 0; k < fast; ++k) {
+      set_speed(2.0);
+      s.step();
+    }
+    long prep = fast;
+    for (double mean = 0; mean < 1e5 && prep < 3000000; ++prep) {
+      set_speed(0.2);
+      s.step();
+      mean += (load() - mean) / 2000;
+    }
+    set_speed(0.0);
+    for (int k = 0; k < 5000; ++k) s.step();
+    std::printf("preparation: %ld steps, %.1f kPa on the mover at rest\n", prep, 1e-3 * load());
+    ASSERT_GT(load(), 1e5) << "preparation did not load the specimen";
+    s.set_local_damping(0.0);
+    s.reset_ledger();  // the ledger starts after preparation
+    const double ke_start = s.ledger().kinetic;
+    const long steps = 20000;
+    const double speed = 0.01 * L.z() / (steps * s.dt());
+    for (long k = 0; k < steps; ++k) {
+      set_speed(speed);
+      s.step();
+    }
+    std::printf("kinetic energy at the start of the ledger: %.3g J\n", ke_start);
+    expect_balanced(s, geometry == 0 ? "box of planes, top plate moving" : "cylinder, shrinking");
+  }
+}
+
+}  // namespace
+}  // namespace liq::test

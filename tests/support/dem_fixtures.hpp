@@ -1,0 +1,38 @@
+#pragma once
+// Small builders shared by the engine tests.
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "dem/models/registry.hpp"
+#include "dem/system.hpp"
+
+namespace liq::test {
+
+struct LinearSpec {
+  double kn = 1e6, ks = 1e6, mu = 0.5, beta_n = 0, beta_s = 0;
+  std::string mode = "full";
+};
+
+inline dem::ContactModel linear_model(const LinearSpec& s) {
+  dem::ContactModelSpec spec;
+  spec.normal.params.values["kn"] = s.kn;
+  spec.tangential.params.values["ks"] = s.ks;
+  spec.tangential.params.values["mu"] = s.mu;
+  spec.damping.params.values["beta_n"] = s.beta_n;
+  spec.damping.params.values["beta_s"] = s.beta_s;
+  spec.damping.params.options["mode"] = s.mode;
+  return dem::make_contact_model(spec);
+}
+
+inline double sphere_mass(double r, double rho) {
+  return rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+inline double total_contacts(const dem::System& s) {
+  double c = 0;
+  for (std::size_t k = 0; k < s.pairs().count; ++k) c += s.pairs().touching(k);
+  return c;
+}
+
+}  // namespace liq::test
