@@ -40,6 +40,7 @@ int run_bench(const BenchOptions& o) {
     lab::DensePackingSpec spec;
     spec.particles = o.particles;
     spec.seed = o.seed;
+    spec.relax_max_steps = 2000;  // a dense packing is all the benchmark needs
     lab::DensePackingReport rep;
     const auto t0 = std::chrono::steady_clock::now();
     packing = lab::make_dense_packing(spec, &rep);

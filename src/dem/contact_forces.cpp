@@ -36,10 +36,9 @@ void wall_loop(const L& laws, const KernelContext& ctx, Wall& wall, WallContacts
   wall.contacts = 0;
   const auto* plane = std::get_if<PlaneWall>(&wall.shape);
   const auto* cyl = std::get_if<CylinderWall>(&wall.shape);
-  const std::size_t cap = wc.capacity();
   const int H = wc.stride;
   for (std::size_t k = 0; k < wc.count; ++k) {
-    const std::uint32_t i = wc.i[k];
+    const std::uint32_t i = wc.i(k);
     const Vec3 xi = p.position(i);
     const double ri = p.radius(i);
     Vec3 n, vwall;
@@ -56,33 +55,35 @@ void wall_loop(const L& laws, const KernelContext& ctx, Wall& wall, WallContacts
       vwall = cyl->radial_velocity_prev * n;
     }
     if (d <= 0) {
-      if (wc.overlap[k] > 0) {
-        wc.overlap[k] = wc.fn[k] = 0;
-        for (int s = 0; s < H; ++s) wc.history[s * cap + k] = 0;
+      if (wc.touching(k)) {
+        wc.set_overlap(k, 0);
+        wc.fn[k] = 0;
+        for (int s = 0; s < H; ++s) wc.history[wc.hist_index(s, k)] = 0;
       }
       continue;
     }
     const V3<double> nn{n.x(), n.y(), n.z()};
-    const V3<double> wi{p.w[i].a[0], p.w[i].a[1], p.w[i].a[2]};
-    const V3<double> vi{p.v[i].a[0], p.v[i].a[1], p.v[i].a[2]};
+    ParticleState& st = p.s[i];
+    const V3<double> wi{st.w.a[0], st.w.a[1], st.w.a[2]};
+    const V3<double> vi{st.v.a[0], st.v.a[1], st.v.a[2]};
     const V3<double> vrel = V3<double>{vwall.x(), vwall.y(), vwall.z()} - vi - ri * cross(wi, nn);
     double h[kMaxHistory];
-    for (int s = 0; s < H; ++s) h[s] = wc.history[s * cap + k];
+    for (int s = 0; s < H; ++s) h[s] = wc.history[wc.hist_index(s, k)];
     const Coeff<double> c = coeff_of(wc.coefficients(k));
     const auto o =
         contact_response<kND, kSD>(laws, c, d, nn, vrel, wi, -wi, ctx.dt, h, H, true);
-    for (int s = 0; s < H; ++s) wc.history[s * cap + k] = h[s];
-    wc.fn[k] = o.fn;
-    wc.overlap[k] = d;
+    for (int s = 0; s < H; ++s) wc.history[wc.hist_index(s, k)] = h[s];
+    wc.fn[k] = o.fn;  // few wall contacts: always kept
+    wc.set_overlap(k, d);
     sums.slip += o.slip;
     const Vec3 F = to_vec3(o.force);
-    p.f[i].set(p.force(i) - F);
-    p.t[i].set(p.torque(i) - ri * to_vec3(cross(nn, o.tangent)) - to_vec3(o.moment));
+    st.f.set(st.f.vec() - F);
+    st.t.set(st.t.vec() - ri * to_vec3(cross(nn, o.tangent)) - to_vec3(o.moment));
     wall.force += F;
     wall.radial_force += o.fn;
     ++wall.contacts;
     if constexpr (kND || kSD) {
-      add_record(ctx.fd[i], -o.dash);
+      add_record(st.fd, -o.dash);
       wall.dashpot_force += to_vec3(o.dash);
       wall.dashpot_radial_force += dot(o.dash, nn);
     }

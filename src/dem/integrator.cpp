@@ -34,7 +34,8 @@ void integrate(Particles& p, const IntegratorInput& in, std::vector<Rec4>& disp,
   const Pack zero{0, 0, 0, 0};
   double ke = 0, local = 0, dash = 0, max2 = 0, unbalanced = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Pack f = load(p.f[i]), t = load(p.t[i]), v = load(p.v[i]), w = load(p.w[i]);
+    ParticleState& st = p.s[i];
+    const Pack f = load(st.f), t = load(st.t), v = load(st.v), w = load(st.w);
     Pack fl = zero, tl = zero;
     if (in.alpha > 0) {
       fl = local_damping(f, v, in.alpha);
@@ -46,17 +47,25 @@ void integrate(Particles& p, const IntegratorInput& in, std::vector<Rec4>& disp,
     const Pack wbar = 0.5 * (w + w_new);
     ke += 0.5 * (p.m[i] * dot3(vbar, vbar) + dot3(wbar, wbar) / p.inv_I[i]);
     local -= (dot3(fl, vbar) + dot3(tl, wbar)) * dt;
-    if (in.fd) dash += dot3(load(in.fd[i]), vbar);
-    if (in.td) dash += dot3(load(in.td[i]), wbar);
+    if (in.dashpots) {
+      dash += dot3(load(st.fd), vbar);
+      st.fd = Rec4{};
+    }
+    if (in.td) {
+      dash += dot3(load(in.td[i]), wbar);
+      in.td[i] = Rec4{};
+    }
     unbalanced += std::sqrt(dot3(f, f));
+    st.f = Rec4{};  // consumed: the next force evaluation adds into zeroed records
+    st.t = Rec4{};
     if (in.vbar) {
       store(in.vbar[i], vbar);
       store(in.wbar[i], wbar);
     }
-    store(p.v[i], v_new);
-    store(p.w[i], w_new);
+    store(st.v, v_new);
+    store(st.w, w_new);
     const Pack dx = v_new * dt;
-    store(p.x[i], load(p.x[i]) * ratio + dx);
+    store(st.x, load(st.x) * ratio + dx);
     const Pack di = load(disp[i]) + dx;
     store(disp[i], di);
     max2 = std::max(max2, dot3(di, di));

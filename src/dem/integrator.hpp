@@ -25,12 +25,14 @@ struct IntegratorInput {
   double dt = 0;
   double alpha = 0;           // local damping coefficient
   Vec3 ratio = Vec3::Ones();  // affine position scaling of this step
-  const Rec4* fd = nullptr;   // dashpot forces (null when there are none)
-  const Rec4* td = nullptr;   // dashpot torques (null without a shear dashpot)
+  bool dashpots = false;  // book the dashpot forces of the particle states (then zero them)
+  Rec4* td = nullptr;     // dashpot torques (null without a shear dashpot); zeroed once read
   Rec4* vbar = nullptr;  // out: whole-step velocities, when effects need them (else null)
   Rec4* wbar = nullptr;
 };
 
+// Consumes the forces: force, torque and dashpot records are zero afterwards, which saves the
+// next force evaluation a pass over them (it matters once the particles outgrow the cache).
 void integrate(Particles& p, const IntegratorInput& in, std::vector<Rec4>& disp,
                IntegratorSums& out);
 

@@ -115,18 +115,20 @@ LIQ_INLINE Pack load_lanes(const double* p, const Pack&) {
 LIQ_INLINE void store_lanes(double* p, double v) { *p = v; }
 LIQ_INLINE void store_lanes(double* p, const Pack& v) { std::memcpy(p, &v, sizeof v); }
 
-// ---- records <-> lanes (4x4 transposes for a Pack)
-LIQ_INLINE void load_records(const Rec4* rec, const std::uint32_t* idx, V3<double>& v, double& w) {
-  const Rec4& r = rec[idx[0]];
+// ---- records <-> lanes (4x4 transposes for a Pack); record k sits at rec[idx[k] * stride]
+LIQ_INLINE void load_records(const Rec4* rec, std::size_t stride, const std::uint32_t* idx,
+                             V3<double>& v, double& w) {
+  const Rec4& r = rec[idx[0] * stride];
   v = {r.a[0], r.a[1], r.a[2]};
   w = r.a[3];
 }
-LIQ_INLINE void load_records(const Rec4* rec, const std::uint32_t* idx, V3<Pack>& v, Pack& w) {
+LIQ_INLINE void load_records(const Rec4* rec, std::size_t stride, const std::uint32_t* idx,
+                             V3<Pack>& v, Pack& w) {
   Pack r0, r1, r2, r3;
-  std::memcpy(&r0, rec[idx[0]].a, 32);
-  std::memcpy(&r1, rec[idx[1]].a, 32);
-  std::memcpy(&r2, rec[idx[2]].a, 32);
-  std::memcpy(&r3, rec[idx[3]].a, 32);
+  std::memcpy(&r0, rec[idx[0] * stride].a, 32);
+  std::memcpy(&r1, rec[idx[1] * stride].a, 32);
+  std::memcpy(&r2, rec[idx[2] * stride].a, 32);
+  std::memcpy(&r3, rec[idx[3] * stride].a, 32);
   const Pack t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);
   const Pack t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
   const Pack t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);

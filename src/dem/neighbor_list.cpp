@@ -29,24 +29,51 @@ double wall_gap(const Wall& w, const Vec3& x, double r) {
 }
 }  // namespace
 
-void ContactList::resize(std::size_t n, int history_stride, bool with_partner) {
+void ContactList::resize(std::size_t n, int history_stride) {
   count = n;
   stride = history_stride;
-  const std::size_t cap = (n + kPackWidth - 1) / kPackWidth * kPackWidth;
-  i.assign(cap, 0);
-  j.assign(with_partner ? cap : 0, 0);
-  for (auto* a : {&image_x, &image_y, &image_z}) a->assign(with_partner ? cap : 0, 0.0);
-  for (auto* a : {&kn, &ks, &cn, &cs, &kr, &rbar, &fn, &overlap}) a->assign(cap, 0.0);
-  history.assign(cap * std::size_t(stride), 0.0);
+  const std::size_t nb = (n + kPackWidth - 1) / kPackWidth;
+  blocks.assign(nb, ContactBlock{});
+  extra.assign(nb, ContactExtra{});
+  history.assign(nb * kPackWidth * std::size_t(stride), 0.0);
+  fn.assign(nb * kPackWidth, 0.0);
+}
+
+PairCoefficients ContactList::coefficients(std::size_t k) const {
+  const auto& b = blocks[k / 4];
+  const auto& e = extra[k / 4];
+  const std::size_t q = k % 4;
+  PairCoefficients c;
+  c.rbar = e.rbar[q];
+  c.kn = b.kn[q];
+  c.ks = b.ks[q];
+  c.cn = b.cn[q];
+  c.cs = e.cs[q];
+  c.kr = e.kr[q];
+  return c;
 }
 
 void ContactList::set_coefficients(std::size_t k, const PairCoefficients& c) {
-  kn[k] = c.kn;
-  ks[k] = c.ks;
-  cn[k] = c.cn;
-  cs[k] = c.cs;
-  kr[k] = c.kr;
-  rbar[k] = c.rbar;
+  auto& b = blocks[k / 4];
+  auto& e = extra[k / 4];
+  const std::size_t q = k % 4;
+  b.kn[q] = c.kn;
+  b.ks[q] = c.ks;
+  b.cn[q] = c.cn;
+  e.cs[q] = c.cs;
+  e.kr[q] = c.kr;
+  e.rbar[q] = c.rbar;
+}
+
+void ContactList::set_contact(std::size_t k, std::uint32_t owner, std::uint32_t partner,
+                              int code) {
+  auto& b = blocks[k / 4];
+  const std::size_t q = k % 4;
+  b.i[q] = owner;
+  b.j[q] = partner;
+  b.image[0][q] = std::int8_t(code % 3 - 1);
+  b.image[1][q] = std::int8_t((code / 3) % 3 - 1);
+  b.image[2][q] = std::int8_t(code / 9 - 1);
 }
 
 void NeighborSearch::save_history(const Particles& p, const PairList& pl,
@@ -55,17 +82,17 @@ void NeighborSearch::save_history(const Particles& p, const PairList& pl,
   saved_values_.clear();
   for (std::size_t k = 0; k < pl.count; ++k) {
     if (!pl.touching(k)) continue;
-    const std::uint32_t a = p.id[pl.i[k]], b = p.id[pl.j[k]];
+    const std::uint32_t a = p.id[pl.i(k)], b = p.id[pl.j(k)];
     const double sign = a < b ? 1.0 : -1.0;  // orient from the smaller id
     saved_.push_back({pair_key(a, b), std::uint32_t(saved_values_.size())});
-    saved_values_.push_back(pl.overlap[k]);
+    saved_values_.push_back(pl.overlap(k));
     for (int q = 0; q < pl.stride; ++q) saved_values_.push_back(sign * pl.hist(q, k));
   }
   for (std::size_t w = 0; w < wcs.size(); ++w)
     for (std::size_t k = 0; k < wcs[w].count; ++k) {
       if (!wcs[w].touching(k)) continue;
-      saved_.push_back({wall_key(w, p.id[wcs[w].i[k]]), std::uint32_t(saved_values_.size())});
-      saved_values_.push_back(wcs[w].overlap[k]);
+      saved_.push_back({wall_key(w, p.id[wcs[w].i(k)]), std::uint32_t(saved_values_.size())});
+      saved_values_.push_back(wcs[w].overlap(k));
       for (int q = 0; q < wcs[w].stride; ++q) saved_values_.push_back(wcs[w].hist(q, k));
     }
   std::sort(saved_.begin(), saved_.end(),
@@ -98,7 +125,7 @@ void NeighborSearch::build(Particles& p, const PeriodicCell* cell, const std::ve
   if (cell) {
     for (std::size_t i = 0; i < n; ++i)
       for (int a = 0; a < 3; ++a) {
-        double& xa = p.x[i].a[a];
+        double& xa = p.s[i].x.a[a];
         xa -= std::floor(xa / cell->L[a]) * cell->L[a];
         if (xa >= cell->L[a]) xa = 0;  // round-off at the upper face
       }
@@ -195,36 +222,39 @@ void NeighborSearch::build(Particles& p, const PeriodicCell* cell, const std::ve
     }
   }
 
-  // Pairs already in contact first, then the gaps (each part by owner): lane blocks of the
-  // contact loop are then nearly all contacts (full work) or all gaps (a distance check).
+  // Within each chunk of 256 owners, pairs already in contact come first, then the gaps: lane
+  // blocks of the contact loop are then nearly all contacts (full work) or all gaps (a
+  // distance check), while the loop still sweeps the particles once, in order.
   std::vector<std::uint32_t> order(pi.size());
-  std::size_t touching = 0;
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t k = 0; k < pi.size(); ++k) {
-      const double rs = p.radius(pi[k]) + p.radius(pj[k]);
-      const bool t = (p.position(pj[k]) + shift[code_of[k]] - p.position(pi[k])).squaredNorm() <
-                     rs * rs;
-      if (t == (pass == 0)) order[touching++] = std::uint32_t(k);
-    }
+  std::vector<std::uint8_t> in_contact(pi.size());
+  for (std::size_t k = 0; k < pi.size(); ++k) {
+    const double rs = p.radius(pi[k]) + p.radius(pj[k]);
+    in_contact[k] =
+        (p.position(pj[k]) + shift[code_of[k]] - p.position(pi[k])).squaredNorm() < rs * rs;
+  }
+  constexpr std::uint32_t kChunk = 256;
+  std::size_t placed = 0;
+  for (std::size_t begin = 0; begin < pi.size();) {
+    std::size_t end = begin;
+    while (end < pi.size() && pi[end] / kChunk == pi[begin] / kChunk) ++end;
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t k = begin; k < end; ++k)
+        if (bool(in_contact[k]) == (pass == 0)) order[placed++] = std::uint32_t(k);
+    begin = end;
+  }
 
   PairList np;
-  np.resize(pi.size(), pm.history_size(), true);
-  const std::size_t cap = np.capacity();
+  np.resize(pi.size(), pm.history_size());
   for (std::size_t k = 0; k < pi.size(); ++k) {
     const std::uint32_t i = pi[order[k]], j = pj[order[k]];
-    const std::uint8_t code = code_of[order[k]];
-    np.i[k] = i;
-    np.j[k] = j;
-    np.image_x[k] = code % 3 - 1;
-    np.image_y[k] = (code / 3) % 3 - 1;
-    np.image_z[k] = code / 9 - 1;
+    np.set_contact(k, i, j, code_of[order[k]]);
     np.set_coefficients(k, pm.coefficients(p.radius(i), p.radius(j), p.m[i], p.m[j]));
     if (saved_.empty()) continue;
     const std::uint32_t a = p.id[i], b = p.id[j];
     if (const double* s = find_saved(pair_key(a, b))) {
       const double sign = a < b ? 1.0 : -1.0;
-      np.overlap[k] = s[0];
-      for (int q = 0; q < np.stride; ++q) np.history[q * cap + k] = sign * s[1 + q];
+      np.set_overlap(k, s[0]);
+      for (int q = 0; q < np.stride; ++q) np.history[np.hist_index(q, k)] = sign * s[1 + q];
     }
   }
   pairs = std::move(np);
@@ -236,14 +266,14 @@ void NeighborSearch::build(Particles& p, const PeriodicCell* cell, const std::ve
     for (std::uint32_t i = 0; i < n; ++i)
       if (wall_gap(walls[w], p.position(i), p.radius(i)) < skin) near.push_back(i);
     auto& wc = nw[w];
-    wc.resize(near.size(), wm.history_size(), false);
+    wc.resize(near.size(), wm.history_size());
     for (std::size_t k = 0; k < near.size(); ++k) {
       const std::uint32_t i = near[k];
-      wc.i[k] = i;
+      wc.set_contact(k, i, 0, PeriodicCell::kNoShift);
       wc.set_coefficients(k, wm.coefficients(p.radius(i), 0.0, p.m[i], 0.0));
       if (const double* s = saved_.empty() ? nullptr : find_saved(wall_key(w, p.id[i]))) {
-        wc.overlap[k] = s[0];
-        for (int q = 0; q < wc.stride; ++q) wc.history[q * wc.capacity() + k] = s[1 + q];
+        wc.set_overlap(k, s[0]);
+        for (int q = 0; q < wc.stride; ++q) wc.history[wc.hist_index(q, k)] = s[1 + q];
       }
     }
   }

@@ -25,7 +25,7 @@ struct KernelContext {
   Vec3 rate = Vec3::Zero();    // affine strain rate of the step just taken, 1/s
   double dt = 0;               // s
   bool virial = false;         // accumulate the contact virial
-  Rec4* fd = nullptr;          // dashpot force per particle (when dashpots are on)
+  bool contact_forces = false; // store each contact's total normal force (ContactList::fn)
   Rec4* td = nullptr;          // dashpot torque per particle (when a shear dashpot is on)
 };
 
@@ -150,13 +150,15 @@ LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const std::
                              const std::uint32_t* J, const V3<double>& F, const V3<double>& q,
                              const V3<double>& M, const V3<double>& D, const V3<double>& qd) {
   const double ri = p.radius(I[0]), rj = p.radius(J[0]);
-  add_record(p.f[I[0]], -F);
-  add_record(p.f[J[0]], F);
-  add_record(p.t[I[0]], kMoment ? -(ri * q) - M : -(ri * q));
-  add_record(p.t[J[0]], kMoment ? M - rj * q : -(rj * q));
+  ParticleState& si = p.s[I[0]];
+  ParticleState& sj = p.s[J[0]];
+  add_record(si.f, -F);
+  add_record(sj.f, F);
+  add_record(si.t, kMoment ? -(ri * q) - M : -(ri * q));
+  add_record(sj.t, kMoment ? M - rj * q : -(rj * q));
   if constexpr (kDash) {
-    add_record(ctx.fd[I[0]], -D);
-    add_record(ctx.fd[J[0]], D);
+    add_record(si.fd, -D);
+    add_record(sj.fd, D);
   }
   if constexpr (kShearDash) {
     add_record(ctx.td[I[0]], -(ri * qd));
@@ -175,19 +177,21 @@ LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const std::
   if constexpr (kShearDash) lanes_to_records(qd, qd4);
   for (int k = 0; k < kPackWidth; ++k) {
     const std::uint32_t i = I[k], j = J[k];
-    const Pack ri = splat<Pack>(p.radius(i)), rj = splat<Pack>(p.radius(j));
-    add_record(p.f[i], -f4[k]);
-    add_record(p.f[j], f4[k]);
+    ParticleState& si = p.s[i];
+    ParticleState& sj = p.s[j];
+    const Pack ri = splat<Pack>(si.x.a[3]), rj = splat<Pack>(sj.x.a[3]);
+    add_record(si.f, -f4[k]);
+    add_record(sj.f, f4[k]);
     if constexpr (kMoment) {
-      add_record(p.t[i], -(ri * q4[k]) - m4[k]);
-      add_record(p.t[j], m4[k] - rj * q4[k]);
+      add_record(si.t, -(ri * q4[k]) - m4[k]);
+      add_record(sj.t, m4[k] - rj * q4[k]);
     } else {
-      add_record(p.t[i], -(ri * q4[k]));
-      add_record(p.t[j], -(rj * q4[k]));
+      add_record(si.t, -(ri * q4[k]));
+      add_record(sj.t, -(rj * q4[k]));
     }
     if constexpr (kDash) {
-      add_record(ctx.fd[i], -d4[k]);
-      add_record(ctx.fd[j], d4[k]);
+      add_record(si.fd, -d4[k]);
+      add_record(sj.fd, d4[k]);
     }
     if constexpr (kShearDash) {
       add_record(ctx.td[i], -(ri * qd4[k]));
@@ -196,14 +200,26 @@ LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const std::
   }
 }
 
+template <class T>
+LIQ_INLINE T image_lanes(const std::int8_t* img);
+template <>
+LIQ_INLINE double image_lanes<double>(const std::int8_t* img) {
+  return img[0];
+}
+template <>
+LIQ_INLINE Pack image_lanes<Pack>(const std::int8_t* img) {
+  return Pack{double(img[0]), double(img[1]), double(img[2]), double(img[3])};
+}
+
 template <class T, bool kNormalDash, bool kShearDash, class Lw>
 void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particles& p,
                  ForceSums& sums) {
   constexpr std::size_t W = std::is_same_v<T, double> ? 1 : kPackWidth;
   const T zero = splat<T>(0);
-  const std::size_t cap = pl.capacity();
   constexpr int kH = Lw::static_history();
   const int H = kH >= 0 ? kH : pl.stride;  // a constant for compiled laws: h[] stays in registers
+  // Constants outside the main block are loaded only by laws that may use them.
+  constexpr bool kExtra = Lw::Rolling::kActive || kH < 0;
   const bool periodic = ctx.L.x() > 0;
   const bool deforming = ctx.rate.any();
   const V3<T> rate = splat3<T>(ctx.rate), L = splat3<T>(ctx.L);
@@ -213,30 +229,32 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
   V3<T> dvir = zero3<T>();
 
   for (std::size_t k = 0; k < pl.count; k += W) {
-    const std::uint32_t* I = &pl.i[k];
-    const std::uint32_t* J = &pl.j[k];
+    ContactBlock& B = pl.blocks[k / kPackWidth];
+    const ContactExtra& E = pl.extra[k / kPackWidth];
+    const std::size_t q = k % kPackWidth;  // lane of a single contact (0 for a pack)
+    double* hist = &pl.history[(k / kPackWidth) * std::size_t(H) * kPackWidth + q];
+    const std::uint32_t* I = &B.i[q];
+    const std::uint32_t* J = &B.j[q];
     V3<T> xi, xj;
     T ri, rj;
-    load_records(p.x.data(), I, xi, ri);
-    load_records(p.x.data(), J, xj, rj);
+    const Rec4* state = &p.s[0].x;
+    load_records(state, kStateStride, I, xi, ri);
+    load_records(state, kStateStride, J, xj, rj);
     V3<T> l = xj - xi;
     if (periodic) {
-      l.x = l.x + load_lanes(&pl.image_x[k], zero) * L.x;
-      l.y = l.y + load_lanes(&pl.image_y[k], zero) * L.y;
-      l.z = l.z + load_lanes(&pl.image_z[k], zero) * L.z;
+      l.x = l.x + image_lanes<T>(&B.image[0][q]) * L.x;
+      l.y = l.y + image_lanes<T>(&B.image[1][q]) * L.y;
+      l.z = l.z + image_lanes<T>(&B.image[2][q]) * L.z;
     }
     const T r2 = dot(l, l);
     const T rs = ri + rj;
     const auto touch = (r2 < rs * rs) & valid_lanes<T>(k, pl.count);
     if (!any_lane(touch)) {
       // Contact(s) just ended, or never began: the springs forget.
-      bool was = false;
-      for (std::size_t q = 0; q < W; ++q) was = was || pl.overlap[k + q] > 0;
-      if (was) {
-        for (std::size_t q = 0; q < W; ++q) {
-          pl.overlap[k + q] = pl.fn[k + q] = 0;
-          for (int s = 0; s < H; ++s) pl.history[s * cap + k + q] = 0;
-        }
+      for (std::size_t w = q; w < q + W; ++w) {
+        if (B.overlap[w] <= 0) continue;
+        B.overlap[w] = 0;
+        for (int s = 0; s < H; ++s) hist[s * kPackWidth + (w - q)] = 0;
       }
       continue;
     }
@@ -245,38 +263,43 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
     const T d = touch ? rs - dist : zero;
     V3<T> vi, vj, wi, wj;
     T pad;
-    load_records(p.v.data(), I, vi, pad);
-    load_records(p.v.data(), J, vj, pad);
-    load_records(p.w.data(), I, wi, pad);
-    load_records(p.w.data(), J, wj, pad);
+    load_records(&p.s[0].v, kStateStride, I, vi, pad);
+    load_records(&p.s[0].v, kStateStride, J, vj, pad);
+    load_records(&p.s[0].w, kStateStride, I, wi, pad);
+    load_records(&p.s[0].w, kStateStride, J, wj, pad);
     V3<T> vrel = vj - vi - cross(ri * wi + rj * wj, n);
     if (deforming) vrel = vrel + V3<T>{rate.x * l.x, rate.y * l.y, rate.z * l.z};
     vrel = select(touch, vrel, zero3<T>());  // lanes out of contact stay still: no false slip
-    const Coeff<T> c{load_lanes(&pl.kn[k], zero), load_lanes(&pl.ks[k], zero),
-                     load_lanes(&pl.cn[k], zero), load_lanes(&pl.cs[k], zero),
-                     load_lanes(&pl.kr[k], zero), load_lanes(&pl.rbar[k], zero)};
+    Coeff<T> c{load_lanes(&B.kn[q], zero), load_lanes(&B.ks[q], zero),
+               load_lanes(&B.cn[q], zero), zero, zero, zero};
+    if constexpr (kShearDash) c.cs = load_lanes(&E.cs[q], zero);
+    if constexpr (kExtra) {
+      c.cs = load_lanes(&E.cs[q], zero);
+      c.kr = load_lanes(&E.kr[q], zero);
+      c.rbar = load_lanes(&E.rbar[q], zero);
+    }
     T h[kMaxHistory];
-    for (int s = 0; s < H; ++s) h[s] = load_lanes(&pl.history[s * cap + k], zero);
+    for (int s = 0; s < H; ++s) h[s] = load_lanes(&hist[s * kPackWidth], zero);
     const auto o = contact_response<kNormalDash, kShearDash>(laws, c, d, n, vrel, wi + wj,
                                                             wj - wi, dt, h, H, touch);
-    for (int s = 0; s < H; ++s) store_lanes(&pl.history[s * cap + k], h[s]);
-    store_lanes(&pl.fn[k], o.fn);
-    store_lanes(&pl.overlap[k], d);
+    for (int s = 0; s < H; ++s) store_lanes(&hist[s * kPackWidth], h[s]);
+    store_lanes(&B.overlap[q], d);
+    if (ctx.contact_forces) store_lanes(&pl.fn[k], o.fn);
     slip = slip + o.slip;
 
     // Scatter: force on j, its reaction on i; torques from the tangential force and the rolling
     // moment; dashpot forces for the ledger. One transpose per quantity, then one pass per lane.
-    const V3<T> q = cross(n, o.tangent);
+    const V3<T> qt = cross(n, o.tangent);
     const V3<T> qd = kShearDash ? cross(n, o.dash_shear) : zero3<T>();
     if (ctx.virial && (kNormalDash || kShearDash))
       dvir = dvir + V3<T>{o.dash.x * l.x, o.dash.y * l.y, o.dash.z * l.z};
-    scatter_pair<kNormalDash || kShearDash, kShearDash, Lw::Rolling::kActive>(p, ctx, I, J, o.force, q,
-                                                                   o.moment, o.dash, qd);
+    scatter_pair<kNormalDash || kShearDash, kShearDash, Lw::Rolling::kActive>(
+        p, ctx, I, J, o.force, qt, o.moment, o.dash, qd);
     if (ctx.virial) {
       const T F[3] = {o.force.x, o.force.y, o.force.z};
-      const T B[3] = {l.x, l.y, l.z};
+      const T Bv[3] = {l.x, l.y, l.z};
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) vir[3 * a + b] = vir[3 * a + b] + F[a] * B[b];
+        for (int b = 0; b < 3; ++b) vir[3 * a + b] = vir[3 * a + b] + F[a] * Bv[b];
     }
   }
   sums.slip += sum_lanes(slip);

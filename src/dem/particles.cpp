@@ -37,18 +37,14 @@ std::uint32_t Particles::add(const Vec3& position, double radius, double rho,
   check_finite(position, "position");
   check_finite(velocity, "velocity");
   check_finite(spin, "angular velocity");
-  x.emplace_back();
-  v.emplace_back();
-  w.emplace_back();
-  f.emplace_back();
-  t.emplace_back();
+  s.emplace_back();
   m.push_back(0);
   inv_m.push_back(0);
   inv_I.push_back(0);
   const std::size_t i = m.size() - 1;
-  x[i].set(position);
-  v[i].set(velocity);
-  w[i].set(spin);
+  s[i].x.set(position);
+  s[i].v.set(velocity);
+  s[i].w.set(spin);
   set_radius(i, radius, rho);
   const auto k = static_cast<std::uint32_t>(id.size());
   id.push_back(k);
@@ -57,20 +53,20 @@ std::uint32_t Particles::add(const Vec3& position, double radius, double rho,
 
 void Particles::set_position(std::size_t i, const Vec3& p) {
   check_finite(p, "position");
-  x[i].set(p);
+  s[i].x.set(p);
 }
 void Particles::set_velocity(std::size_t i, const Vec3& u) {
   check_finite(u, "velocity");
-  v[i].set(u);
+  s[i].v.set(u);
 }
-void Particles::set_spin(std::size_t i, const Vec3& s) {
-  check_finite(s, "angular velocity");
-  w[i].set(s);
+void Particles::set_spin(std::size_t i, const Vec3& spin) {
+  check_finite(spin, "angular velocity");
+  s[i].w.set(spin);
 }
 
 void Particles::set_radius(std::size_t i, double radius, double rho) {
   check_size(radius, rho);
-  x[i].a[3] = radius;
+  s[i].x.a[3] = radius;
   m[i] = sphere_mass(radius, rho);
   inv_m[i] = 1.0 / m[i];
   inv_I[i] = 1.0 / (0.4 * m[i] * radius * radius);
@@ -79,11 +75,7 @@ void Particles::set_radius(std::size_t i, double radius, double rho) {
 double Particles::density(std::size_t i) const { return m[i] / sphere_mass(radius(i), 1.0); }
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
-  apply_order(x, order);
-  apply_order(v, order);
-  apply_order(w, order);
-  apply_order(f, order);
-  apply_order(t, order);
+  apply_order(s, order);
   apply_order(m, order);
   apply_order(inv_m, order);
   apply_order(inv_I, order);

@@ -1,7 +1,9 @@
 #pragma once
-// Structure-of-arrays particle store for spheres: one array per field, each element a
-// 4-double record (lanes.hpp) so that the contact loop loads a whole vector at once; the
-// position record carries the radius in its fourth slot, since every contact needs both.
+// Particle store for spheres. The state the contact loop touches per particle (position with
+// the radius in its fourth slot, velocity, spin, force, torque, dashpot force) sits in one
+// 192-byte record of 4-double fields (lanes.hpp), three cache lines: a partner's whole
+// state then costs three lines instead of six, which is what keeps 100,000-particle runs
+// near the speed of cache-resident ones. Masses and ids, used elsewhere, are separate arrays.
 // Velocities are central-difference half-step values (t - dt/2 before a step, t + dt/2 after
 // it); in a periodic cell they are the fluctuating velocities, the affine part Ldot*x being
 // carried by the cell.
@@ -13,24 +15,31 @@
 
 namespace liq::dem {
 
+struct alignas(64) ParticleState {
+  Rec4 x;   // centre position, m; a[3] = radius, m
+  Rec4 v;   // translational velocity (half step), m/s
+  Rec4 w;   // angular velocity (half step), rad/s
+  Rec4 f;   // force of this step, N
+  Rec4 t;   // torque of this step, N m
+  Rec4 fd;  // dashpot part of the force (energy ledger), N
+};
+// Stride between consecutive particles' fields, in Rec4 units, for the lane loads.
+inline constexpr std::size_t kStateStride = sizeof(ParticleState) / sizeof(Rec4);
+
 struct Particles {
-  std::vector<Rec4> x;  // centre position, m; a[3] = radius, m
-  std::vector<Rec4> v;  // translational velocity (half step), m/s
-  std::vector<Rec4> w;  // angular velocity (half step), rad/s
-  std::vector<Rec4> f;  // force of this step, N
-  std::vector<Rec4> t;  // torque of this step, N m
+  std::vector<ParticleState> s;
   std::vector<double> m;      // mass, kg
   std::vector<double> inv_m;  // 1/kg
   std::vector<double> inv_I;  // 1/(kg m^2), solid sphere I = 0.4 m r^2
   std::vector<std::uint32_t> id;  // index at insertion; survives re-sorting
 
   std::size_t size() const { return m.size(); }
-  double radius(std::size_t i) const { return x[i].a[3]; }
-  Vec3 position(std::size_t i) const { return x[i].vec(); }
-  Vec3 velocity(std::size_t i) const { return v[i].vec(); }
-  Vec3 spin(std::size_t i) const { return w[i].vec(); }
-  Vec3 force(std::size_t i) const { return f[i].vec(); }
-  Vec3 torque(std::size_t i) const { return t[i].vec(); }
+  double radius(std::size_t i) const { return s[i].x.a[3]; }
+  Vec3 position(std::size_t i) const { return s[i].x.vec(); }
+  Vec3 velocity(std::size_t i) const { return s[i].v.vec(); }
+  Vec3 spin(std::size_t i) const { return s[i].w.vec(); }
+  Vec3 force(std::size_t i) const { return s[i].f.vec(); }
+  Vec3 torque(std::size_t i) const { return s[i].t.vec(); }
   double inertia(std::size_t i) const { return 1.0 / inv_I[i]; }
   double density(std::size_t i) const;
 

@@ -146,9 +146,7 @@ void System::rebuild() {
     dt_ = policy_.safety * dt_crit_;
   }
 
-  const bool dash = particle_model_.has_dashpots() || wall_model_.has_dashpots();
   const bool shear = particle_model_.shear_dashpot() || wall_model_.shear_dashpot();
-  fd_.assign(dash ? n : 0, Rec4{});
   td_.assign(shear ? n : 0, Rec4{});
   effect_f_.assign(effects_.size(), std::vector<Vec3>(n));
   effect_t_.assign(effects_.size(), std::vector<Vec3>(n));
@@ -159,22 +157,26 @@ void System::rebuild() {
 }
 
 void System::prepare() {
-  if (needs_rebuild()) rebuild();
+  if (needs_rebuild()) {
+    rebuild();
+    forces_consumed_ = false;  // records were permuted or resized
+  }
 }
 
 void System::compute_forces() {
   prepare();
-  std::fill(particles_.f.begin(), particles_.f.end(), Rec4{});
-  std::fill(particles_.t.begin(), particles_.t.end(), Rec4{});
-  std::fill(fd_.begin(), fd_.end(), Rec4{});
-  std::fill(td_.begin(), td_.end(), Rec4{});
+  if (!forces_consumed_) {  // after advance() the records are already zero
+    for (auto& st : particles_.s) st.f = st.t = st.fd = Rec4{};
+    std::fill(td_.begin(), td_.end(), Rec4{});
+  }
+  forces_consumed_ = false;
   KernelContext ctx;
   ctx.L = cell_ ? cell_->L : Vec3::Zero();
   ctx.rate = cell_ ? cell_->rate_prev : Vec3::Zero();
   ctx.dt = dt_;
   // The cell's boundary work needs the virial while the cell deforms (before or after now).
   ctx.virial = track_virial_ || (cell_ && (cell_->rate_prev.any() || cell_->rate.any()));
-  ctx.fd = fd_.empty() ? nullptr : fd_.data();
+  ctx.contact_forces = track_contact_forces_;
   ctx.td = td_.empty() ? nullptr : td_.data();
   sums_ = ForceSums{};
   sums_.has_virial = ctx.virial;
@@ -187,8 +189,8 @@ void System::compute_forces() {
     std::fill(effect_t_[e].begin(), effect_t_[e].end(), Vec3::Zero());
     effects_[e]->add_forces(particles_, ectx, effect_f_[e], effect_t_[e]);
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-      particles_.f[i].set(particles_.force(i) + effect_f_[e][i]);
-      particles_.t[i].set(particles_.torque(i) + effect_t_[e][i]);
+      particles_.s[i].f.set(particles_.force(i) + effect_f_[e][i]);
+      particles_.s[i].t.set(particles_.torque(i) + effect_t_[e][i]);
     }
   }
   forces_ready_ = true;
@@ -202,12 +204,13 @@ void System::advance() {
   in.dt = dt;
   in.alpha = alpha_;
   if (cell_) in.ratio = Vec3::Ones() + cell_->rate * dt;
-  in.fd = fd_.empty() ? nullptr : fd_.data();
+  in.dashpots = particle_model_.has_dashpots() || wall_model_.has_dashpots();
   in.td = td_.empty() ? nullptr : td_.data();
   in.vbar = vbar_.empty() ? nullptr : vbar_.data();
   in.wbar = wbar_.empty() ? nullptr : wbar_.data();
   IntegratorSums out;
   integrate(particles_, in, disp_, out);
+  forces_consumed_ = true;
   max_disp2_ = out.max_disp2;
   mean_unbalanced_force_ = out.mean_unbalanced_force;
 
@@ -268,7 +271,7 @@ double System::strain_energy() const {
     for (std::size_t k = 0; k < c.count; ++k) {
       if (!c.touching(k)) continue;
       for (int q = 0; q < c.stride; ++q) h[q] = c.hist(q, k);
-      e += m.energy(c.coefficients(k), c.overlap[k], h);
+      e += m.energy(c.coefficients(k), c.overlap(k), h);
     }
   };
   add(pairs_, particle_model_);

@@ -44,6 +44,9 @@ class System {
   // Accumulate the contact virial at every force evaluation (for stress read-outs and
   // servos); without it the virial is accumulated only while a periodic cell deforms.
   void track_virial(bool on) { track_virial_ = on; }
+  // Store each pair's total normal force (pairs().fn) at every force evaluation (measures);
+  // wall contacts always keep theirs.
+  void track_contact_forces(bool on) { track_contact_forces_ = on; }
   // Direct access; after changing positions or radii call invalidate().
   Particles& particles() { return particles_; }
   void set_radius(std::size_t i, double radius);  // keeps density; invalidates
@@ -81,7 +84,8 @@ class System {
   double skin() const { return skin_; }
   double local_damping() const { return alpha_; }
   long rebuilds() const { return rebuilds_; }
-  // Mean |net force| over particles at the last step, N.
+  // Mean |net force| over particles at the last step, N. (After a step the particle force
+  // records read zero: the integrator consumes them.)
   double mean_unbalanced_force() const { return mean_unbalanced_force_; }
 
  private:
@@ -102,11 +106,12 @@ class System {
   double alpha_ = 0;
   long resort_interval_ = 1000;
   bool track_virial_ = false;
+  bool track_contact_forces_ = false;
 
   // state
   double time_ = 0, dt_ = 0, dt_crit_ = 0;
   long steps_ = 0, rebuilds_ = 0, last_resort_ = -1;
-  bool dirty_ = true, forces_ready_ = false;
+  bool dirty_ = true, forces_ready_ = false, forces_consumed_ = false;
   double mean_unbalanced_force_ = 0;
   std::vector<Rec4> disp_;  // displacement since the last build
   double max_disp2_ = 0;
@@ -114,7 +119,7 @@ class System {
   std::vector<double> wall_build_;  // wall offset (plane) or radius (cylinder) at the build
 
   // per-step buffers
-  std::vector<Rec4> fd_, td_;  // dashpot forces and torques
+  std::vector<Rec4> td_;  // dashpot torques (with a shear dashpot)
   std::vector<std::vector<Vec3>> effect_f_, effect_t_;
   std::vector<Rec4> vbar_, wbar_;
   ForceSums sums_;

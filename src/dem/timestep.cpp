@@ -16,25 +16,29 @@ double stable_timestep(const Particles& p, const PairList& pl, const std::vector
     k_rot[i] += ks * p.radius(i) * p.radius(i) + kr;
   };
   for (std::size_t k = 0; k < pl.count; ++k) {
-    const std::uint32_t i = pl.i[k], j = pl.j[k];
-    const Vec3 image(pl.image_x[k] * L.x(), pl.image_y[k] * L.y(), pl.image_z[k] * L.z());
+    const std::uint32_t i = pl.i(k), j = pl.j(k);
     const double rs = p.radius(i) + p.radius(j);
-    if ((p.position(j) + image - p.position(i)).squaredNorm() >= rs * rs) continue;
-    add(i, pl.kn[k], pl.ks[k], pl.kr[k]);
-    add(j, pl.kn[k], pl.ks[k], pl.kr[k]);
+    if ((p.position(j) + pl.image(k).cwiseProduct(L) - p.position(i)).squaredNorm() >= rs * rs)
+      continue;
+    const PairCoefficients c = pl.coefficients(k);
+    add(i, c.kn, c.ks, c.kr);
+    add(j, c.kn, c.ks, c.kr);
   }
   for (std::size_t w = 0; w < wc.size(); ++w)
     for (std::size_t k = 0; k < wc[w].count; ++k) {
-      const std::uint32_t i = wc[w].i[k];
+      const std::uint32_t i = wc[w].i(k);
       double d;
       if (const auto* pw = std::get_if<PlaneWall>(&walls[w].shape))
         d = p.radius(i) - (p.position(i) - pw->point).dot(pw->normal);
       else {
         const auto& cy = std::get<CylinderWall>(walls[w].shape);
-        d = std::hypot(p.x[i].a[0] - cy.centre.x(), p.x[i].a[1] - cy.centre.y()) + p.radius(i) -
+        d = std::hypot(p.s[i].x.a[0] - cy.centre.x(), p.s[i].x.a[1] - cy.centre.y()) + p.radius(i) -
             cy.radius;
       }
-      if (d > 0) add(i, wc[w].kn[k], wc[w].ks[k], wc[w].kr[k]);
+      if (d > 0) {
+        const PairCoefficients c = wc[w].coefficients(k);
+        add(i, c.kn, c.ks, c.kr);
+      }
     }
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {

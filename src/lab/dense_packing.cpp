@@ -94,7 +94,19 @@ io::SpherePacking make_dense_packing(const DensePackingSpec& s, DensePackingRepo
     ++steps;
   }
   sys.cell()->rate = Vec3::Zero();
-  for (int k = 0; k < 2000; ++k, ++steps) sys.step();
+  auto unbalanced_ratio = [&] {
+    double f = 0;
+    long c = 0;
+    const auto& pl = sys.pairs();
+    for (std::size_t k = 0; k < pl.count; ++k)
+      if (pl.touching(k)) f += pl.kn(k) * pl.overlap(k), ++c;
+    return c ? sys.mean_unbalanced_force() / (f / double(c)) : 0.0;
+  };
+  double ratio = 1;
+  for (long k = 0; k < s.relax_max_steps; ++k, ++steps) {
+    sys.step();
+    if (k % 1000 == 999 && (ratio = unbalanced_ratio()) < s.relax_ratio) break;
+  }
 
   io::SpherePacking out;
   const auto& p = sys.particles();
@@ -113,6 +125,7 @@ io::SpherePacking make_dense_packing(const DensePackingSpec& s, DensePackingRepo
     for (std::size_t k = 0; k < sys.pairs().count; ++k) c += sys.pairs().touching(k);
     report->steps = steps;
     report->coordination = 2.0 * double(c) / double(p.size());
+    report->unbalanced_ratio = ratio;
   }
   return out;
 }

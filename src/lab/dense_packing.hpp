@@ -1,7 +1,8 @@
 #pragma once
 // A dense random periodic packing by a fixed protocol: random sequential addition at a low
-// solid fraction, then isotropic compression of the periodic cell (prescribed strain rate,
-// local damping) to the target solid fraction, then a short relaxation at fixed volume.
+// solid fraction, isotropic compression of the periodic cell (prescribed strain increment per
+// step, local damping) to the target solid fraction, then relaxation at fixed volume until the
+// packing is in static equilibrium (unbalanced-force ratio below relax_ratio).
 // Used by the benchmark and as the starting point of periodic specimens.
 #include <cstdint>
 
@@ -19,12 +20,15 @@ struct DensePackingSpec {
   double mu = 0.0;                // friction during compression
   double start_fraction = 0.25;   // solid fraction of the random addition
   double strain_per_step = 1e-5;  // compression strain increment per step
+  double relax_ratio = 1e-3;      // stop relaxing when mean |net force| / mean contact force
+  long relax_max_steps = 400000;  // is below this, or after this many steps
   std::uint64_t seed = 1;
 };
 
 struct DensePackingReport {
   long steps = 0;
-  double coordination = 0;  // Z = 2C/N at the end
+  double coordination = 0;      // Z = 2C/N at the end
+  double unbalanced_ratio = 0;  // mean |net force| / mean contact normal force at the end
 };
 
 io::SpherePacking make_dense_packing(const DensePackingSpec& spec, DensePackingReport* report);

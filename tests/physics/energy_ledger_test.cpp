@@ -8,6 +8,7 @@
 // local damping too) and walls (a box with a moving plate; a cylinder whose radius shrinks).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -62,15 +63,15 @@ TEST(EnergyLedger, PeriodicCellDashpotsAndFriction) { periodic_case(0.0, "period
 TEST(EnergyLedger, PeriodicCellAllDamping) { periodic_case(0.7, "periodic, dashpots+local+friction"); }
 
 TEST(EnergyLedger, WallsBoxAndCylinder) {
-  const auto pk = packing(0.60);
+  const auto pk = packing(0.30);  // loose: the walls squeeze it into a loaded specimen
   const auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full"});
   const auto wall_model = linear_model({3e8, 3e8, 0.3, 0.3, 0.3, "full"});
   for (int geometry = 0; geometry < 2; ++geometry) {
     dem::System s(model, wall_model);
     const Vec3 L = pk.size();
     const Vec3 c = 0.5 * L;
-    std::size_t mover = 0;
-    if (geometry == 0) {  // box of six planes, the top one moves down
+    // geometry 0: a box of six planes; 1: a cylinder (radius L/2) between two plates.
+    if (geometry == 0) {
       for (int a = 0; a < 3; ++a)
         for (int side = 0; side < 2; ++side) {
           dem::Wall w;
@@ -78,13 +79,12 @@ TEST(EnergyLedger, WallsBoxAndCylinder) {
           point[a] = side ? L[a] : 0.0;
           normal[a] = side ? -1.0 : 1.0;
           w.shape = dem::PlaneWall{point, normal};
-          const std::size_t k = s.add_wall(w);
-          if (a == 2 && side == 1) mover = k;
+          s.add_wall(w);
         }
-    } else {  // cylinder of radius L/2 with bottom and top plates; the radius shrinks
+    } else {
       dem::Wall cyl;
       cyl.shape = dem::CylinderWall{Vec3(c.x(), c.y(), 0), 0.5 * L.x()};
-      mover = s.add_wall(cyl);
+      s.add_wall(cyl);
       for (int side = 0; side < 2; ++side) {
         dem::Wall w;
         w.shape = dem::PlaneWall{Vec3(0, 0, side ? L.z() : 0.0), Vec3(0, 0, side ? -1.0 : 1.0)};
@@ -100,48 +100,40 @@ TEST(EnergyLedger, WallsBoxAndCylinder) {
                                     x.z() > r && x.z() < L.z() - r;
       if (inside) s.add_particle(x, r, 2640);  // no particle starts inside a wall
     }
-    // Preparation: the walls cut a loose specimen (solid fraction ~0.45) out of the packing.
-    // With local damping the mover closes in fast over 22% of the height, then slowly until the
-    // load, averaged over 2000 steps, passes 100 kPa (the specimen has jammed); then it holds
-    // still and the specimen comes to rest.
-    auto& w = s.walls()[mover];
-    auto set_speed = [&](double v) {
-      if (auto* p = std::get_if<dem::PlaneWall>(&w.shape)) p->velocity = Vec3(0, 0, -v);
-      if (auto* cy = std::get_if<dem::CylinderWall>(&w.shape)) cy->radial_velocity = -0.5 * v;
+    // Every wall moves toward the centre at `rate` (strain per step, relative to the size).
+    auto squeeze = [&](double rate) {
+      for (auto& w : s.walls()) {
+        if (auto* p = std::get_if<dem::PlaneWall>(&w.shape)) {
+          const int a = std::abs(p->normal.x()) > 0.5 ? 0 : std::abs(p->normal.y()) > 0.5 ? 1 : 2;
+          p->velocity = p->normal * (0.5 * L[a] * rate / s.dt());
+        } else {
+          auto& cy = std::get<dem::CylinderWall>(w.shape);
+          cy.radial_velocity = -cy.radius * rate / s.dt();
+        }
+      }
     };
-    auto load = [&] {  // Pa, on the mover
-      if (geometry == 0) return w.force.z() / (L.x() * L.y());
-      const double radius = std::get<dem::CylinderWall>(w.shape).radius;
-      return w.radial_force / (2 * std::numbers::pi * radius * L.z());
-    };
+    // Preparation, with local damping: squeeze 25% (box) or 30% (cylinder, which cuts a looser
+    // specimen) so that it jams under load, then hold the walls and let it settle.
     s.set_local_damping(0.7);
-    s.prepare();  // lists and the step
-    const long fast = long(0.22 * L.z() / (2.0 * s.dt()));
-    for (long k = 0; k < fast; ++k) {
-      set_speed(2.0);
+    s.prepare();
+    for (int k = 0; k < (geometry == 0 ? 25000 : 30000); ++k) {
+      squeeze(1e-5);
       s.step();
     }
-    long prep = fast;
-    for (double mean = 0; mean < 1e5 && prep < 3000000; ++prep) {
-      set_speed(0.2);
-      s.step();
-      mean += (load() - mean) / 2000;
-    }
-    set_speed(0.0);
-    for (int k = 0; k < 5000; ++k) s.step();
-    std::printf("preparation: %ld steps, %.1f kPa on the mover at rest\n", prep, 1e-3 * load());
-    ASSERT_GT(load(), 1e5) << "preparation did not load the specimen";
+    squeeze(0.0);
+    for (int k = 0; k < 3000; ++k) s.step();
+    double load = 0;
+    for (const auto& w : s.walls()) load += w.contacts;
+    ASSERT_GT(load, 20) << "the walls do not hold the specimen";
     s.set_local_damping(0.0);
     s.reset_ledger();  // the ledger starts after preparation
     const double ke_start = s.ledger().kinetic;
-    const long steps = 20000;
-    const double speed = 0.01 * L.z() / (steps * s.dt());
-    for (long k = 0; k < steps; ++k) {
-      set_speed(speed);
+    for (long k = 0; k < 20000; ++k) {  // 1% more, dashpots and friction only
+      squeeze(5e-7);
       s.step();
     }
     std::printf("kinetic energy at the start of the ledger: %.3g J\n", ke_start);
-    expect_balanced(s, geometry == 0 ? "box of planes, top plate moving" : "cylinder, shrinking");
+    expect_balanced(s, geometry == 0 ? "box of six planes squeezing" : "cylinder and plates squeezing");
   }
 }
 

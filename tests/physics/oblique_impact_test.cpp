@@ -43,7 +43,7 @@ TEST(ObliqueImpact, GrossSlidingReboundAndCoulombImpulseBound) {
       if (wc.count && wc.touching(0)) {
         touched = true;
         impulse += Vec3(wc.hist(0, 0), wc.hist(1, 0), wc.hist(2, 0)) * dt;
-        fn_integral += wc.kn[0] * wc.overlap[0] * dt;
+        fn_integral += wc.kn(0) * wc.overlap(0) * dt;
         worst = std::max(worst, impulse.norm() / (mu * fn_integral));
       } else if (touched) {
         break;

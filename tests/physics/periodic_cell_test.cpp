@@ -102,7 +102,7 @@ TEST(PeriodicCell, HistoryIntactThroughFaces) {
     const auto& p = s.particles();
     for (std::size_t k = 0; k < pl.count; ++k) {
       if (!pl.touching(k)) continue;
-      unsigned i = p.id[pl.i[k]], j = p.id[pl.j[k]];
+      unsigned i = p.id[pl.i(k)], j = p.id[pl.j(k)];
       Vec3 f(pl.hist(0, k), pl.hist(1, k), pl.hist(2, k));
       if (i > j) {  // orient from the smaller id
         std::swap(i, j);

@@ -30,9 +30,9 @@ unsigned long long state_hash(const dem::System& s) {
   Hash h;
   const auto& p = s.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    h.add(p.x[i].a, 32);
-    h.add(p.v[i].a, 32);
-    h.add(p.w[i].a, 32);
+    h.add(p.s[i].x.a, 32);
+    h.add(p.s[i].v.a, 32);
+    h.add(p.s[i].w.a, 32);
     h.add(&p.id[i], sizeof p.id[i]);
   }
   const auto l = s.ledger();
