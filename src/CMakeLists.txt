@@ -16,9 +16,13 @@ file(GLOB LIQ_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(liq_io STATIC ${LIQ_IO_SOURCES})
 target_link_libraries(liq_io PUBLIC liq_dem yaml-cpp hdf5::hdf5)
 
+file(GLOB LIQ_MEASURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/measure/*.cpp)
+add_library(liq_measure STATIC ${LIQ_MEASURE_SOURCES})
+target_link_libraries(liq_measure PUBLIC liq_dem)
+
 file(GLOB LIQ_LAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lab/*.cpp)
 add_library(liq_lab STATIC ${LIQ_LAB_SOURCES})
-target_link_libraries(liq_lab PUBLIC liq_dem liq_io liq_stats)
+target_link_libraries(liq_lab PUBLIC liq_measure liq_dem liq_io liq_stats)
 
 file(GLOB LIQ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(liq ${LIQ_CLI_SOURCES})

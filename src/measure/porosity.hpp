@@ -1,0 +1,33 @@
+#pragma once
+// Porosity of the whole specimen and inside measurement spheres (paper 4.3, fig. 10), from
+// exact sphere-sphere intersection volumes:
+//   lens(R, r, d) = pi (R + r - d)^2 (d^2 + 2dr - 3r^2 + 2dR + 6rR - 3R^2) / (12 d)
+// for |R - r| < d < R + r (the whole smaller sphere when d <= |R - r|). The solid volume counts
+// each particle once: the lens of every overlapping pair is taken off (inside a measurement
+// sphere: the lenses whose contact point lies inside). Periodic cells use the nearest image.
+#include <vector>
+
+#include "dem/system.hpp"
+#include "measure/contacts.hpp"
+
+namespace liq::measure {
+
+double sphere_volume(double r);
+double lens_volume(double R, double r, double d);
+
+// Volume of the particles, m3, overlaps counted once.
+double solid_volume(const dem::System& s, const std::vector<Contact>& contacts);
+
+struct MeasurementSphere {
+  dem::Vec3 centre = dem::Vec3::Zero();
+  double radius = 0;  // m
+};
+
+// 1 - (solid volume inside)/(sphere volume).
+double sphere_porosity(const dem::System& s, const std::vector<Contact>& contacts,
+                       const MeasurementSphere& m);
+
+inline double void_ratio(double porosity) { return porosity / (1 - porosity); }
+inline double porosity_of_void_ratio(double e) { return e / (1 + e); }
+
+}  // namespace liq::measure

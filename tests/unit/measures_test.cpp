@@ -1,0 +1,130 @@
+// Measures on hand-built configurations, each against its exact value (issue 3, item 1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "measure/coordination.hpp"
+#include "measure/fabric.hpp"
+#include "measure/force_chains.hpp"
+#include "measure/porosity.hpp"
+#include "stats/random.hpp"
+#include "support/dem_fixtures.hpp"
+
+namespace liq::test {
+namespace {
+using dem::Vec3;
+using measure::Contact;
+constexpr double kR = 1e-3;
+
+// Simple cubic lattice in a periodic cell, every neighbour pair overlapping by 1e-6 m.
+dem::System cubic_lattice(int n) {
+  const double a = 2 * kR - 1e-6;
+  dem::System s(linear_model({}), linear_model({}));
+  s.set_periodic_cell(Vec3::Constant(n * a));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) s.add_particle(Vec3(i + 0.5, j + 0.5, k + 0.5) * a, kR, 2640);
+  s.compute_forces();
+  return s;
+}
+
+TEST(Measures, SimpleCubicLattice) {
+  const auto s = cubic_lattice(5);
+  const auto contacts = measure::current_contacts(s);
+  const auto z = measure::coordination(contacts, s.particles().size());
+  EXPECT_EQ(z.contacts, 3 * 125);
+  EXPECT_DOUBLE_EQ(z.Z, 6.0);
+  EXPECT_DOUBLE_EQ(z.Zm, 6.0);
+  const auto f = measure::fabric(contacts);
+  for (double ev : f.normals.eigenvalues) EXPECT_NEAR(ev, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(f.normals.a_c, 0.0, 1e-12);
+  EXPECT_NEAR(f.forces.anisotropy, 0.0, 1e-12);
+  const auto chains = measure::force_chains(contacts);
+  EXPECT_NEAR(chains.mean_fn, 1e6 * 1e-6, 1e-12);  // kn * overlap, the fixture's kn = 1e6
+}
+
+// A chain of three (ends with one contact), an isolated sphere and a triangle:
+// N = 7, C = 5, N0 = 1, N1 = 2, so Z = 10/7 and Zm = (10 - 2)/(7 - 1 - 2) = 2.
+TEST(Measures, ThorntonMechanicalCoordination) {
+  std::vector<Contact> c;
+  auto link = [&](unsigned i, unsigned j) {
+    Contact x;
+    x.i = i;
+    x.j = j;
+    x.n = Vec3::UnitX();
+    x.fn = 1;
+    c.push_back(x);
+  };
+  link(0, 1), link(1, 2);          // chain
+  link(4, 5), link(5, 6), link(6, 4);  // triangle; particle 3 alone
+  const auto z = measure::coordination(c, 7);
+  EXPECT_EQ(z.n0, 1);
+  EXPECT_EQ(z.n1, 2);
+  EXPECT_DOUBLE_EQ(z.Z, 10.0 / 7.0);
+  EXPECT_DOUBLE_EQ(z.Zm, 2.0);
+}
+
+TEST(Measures, StrongAndWeakChains) {
+  std::vector<Contact> c(5);
+  const double fn[5] = {1, 2, 3, 4, 10};  // mean 4: one strong, four weak (4 is not above)
+  for (int k = 0; k < 5; ++k) c[k].fn = fn[k];
+  const auto chains = measure::force_chains(c);
+  EXPECT_DOUBLE_EQ(chains.mean_fn, 4.0);
+  EXPECT_EQ(chains.strong, 1);
+  EXPECT_EQ(chains.weak, 4);
+}
+
+// Porosity inside a measurement sphere of radius R = 4r at the origin: one particle at the
+// centre (wholly inside), one centred on the boundary (the lens of two spheres), one just
+// outside (nothing), one straddling with d = R + r/2. Expected: the whole sphere, the d = R
+// lens in its reduced form pi r^3 (2/3 - r/(4R)), and the general lens formula written out
+// here, V = pi (R+r-d)^2 (d^2 + 2dr - 3r^2 + 2dR + 6rR - 3R^2)/(12d).
+TEST(Measures, MeasurementSpherePorosity) {
+  const double R = 4 * kR, r = kR;
+  dem::System s(linear_model({}), linear_model({}));
+  s.add_particle(Vec3::Zero(), r, 2640);
+  s.add_particle(Vec3(R, 0, 0), r, 2640);
+  s.add_particle(Vec3(0, R + 1.01 * r, 0), r, 2640);
+  s.add_particle(Vec3(0, 0, -(R + 0.5 * r)), r, 2640);
+  s.compute_forces();
+  const auto contacts = measure::current_contacts(s);
+  ASSERT_TRUE(contacts.empty());
+  const double pi = std::numbers::pi;
+  const double whole = 4.0 / 3.0 * pi * r * r * r;
+  const double on_boundary = pi * r * r * r * (2.0 / 3.0 - r / (4 * R));
+  auto lens = [&](double d) {
+    const double t = R + r - d;
+    return pi * t * t * (d * d + 2 * d * r - 3 * r * r + 2 * d * R + 6 * r * R - 3 * R * R) / (12 * d);
+  };
+  EXPECT_NEAR(measure::lens_volume(R, r, R), on_boundary, 1e-12 * whole);
+  const double solid = whole + on_boundary + lens(R + 0.5 * r);
+  const double expected = 1 - solid / (4.0 / 3.0 * pi * R * R * R);
+  EXPECT_NEAR(measure::sphere_porosity(s, contacts, {Vec3::Zero(), R}), expected, 1e-12);
+}
+
+// Contact normals sampled from E(n) = (1/4pi)(1 + (a/2)(3cos^2 theta - 1)), a = 0.3, about z:
+// a_c returns a (DESIGN.md section 4). 400,000 normals: the sampling error of a_c is ~0.002,
+// so +-0.01 (the issue's bound) is five standard errors; lambda_1 - lambda_3 = a/5.
+TEST(Measures, AnisotropyOfAKnownNormalDensity) {
+  const double a = 0.3;
+  stats::Random rng(2024);
+  std::vector<Contact> c;
+  while (c.size() < 400000) {
+    const double cz = rng.uniform(-1, 1), ph = rng.uniform(0, 2 * std::numbers::pi);
+    const double density = 1 + 0.5 * a * (3 * cz * cz - 1);  // max 1 + a
+    if (rng.uniform(0, 1 + a) > density) continue;
+    const double sz = std::sqrt(1 - cz * cz);
+    Contact x;
+    x.n = Vec3(sz * std::cos(ph), sz * std::sin(ph), cz);
+    x.fn = 1;
+    c.push_back(x);
+  }
+  const auto f = measure::fabric(c);
+  EXPECT_NEAR(f.normals.a_c, a, 0.01);
+  EXPECT_NEAR(f.normals.anisotropy, a / 5, 0.004);
+  EXPECT_NEAR(f.forces.a_c, a, 0.01);  // equal forces: the same tensor
+}
+
+}  // namespace
+}  // namespace liq::test
