@@ -130,14 +130,17 @@ void NeighborSearch::build(Particles& p, const PeriodicCell* cell, const std::ve
         if (xa >= cell->L[a]) xa = 0;  // round-off at the upper face
       }
     for (int a = 0; a < 3; ++a) {
-      nc[a] = int(std::floor(cell->L[a] / cutoff_));
-      if (nc[a] < 3) {
+      // At least two cutoffs, so that a particle can touch only one image of a partner. With
+      // fewer than three cells on an axis the half stencil still visits each image once (the
+      // offsets that wrap onto the same cell carry different images).
+      if (cell->L[a] < 2 * cutoff_) {
         std::ostringstream s;
         s << "periodic cell length L[" << a << "] = " << cell->L[a]
-          << " m is below 3 * (2*r_max + skin) = " << 3 * cutoff_
+          << " m is below 2 * (2*r_max + skin) = " << 2 * cutoff_
           << " m; enlarge the cell or use smaller particles";
         throw Error(s.str());
       }
+      nc[a] = std::max(1, int(std::floor(cell->L[a] / cutoff_)));
       lo[a] = 0;
       width[a] = cell->L[a] / nc[a];
     }
@@ -211,7 +214,7 @@ void NeighborSearch::build(Particles& p, const PeriodicCell* cell, const std::ve
       const bool same_cell = o[0] == 0 && o[1] == 0 && o[2] == 0;
       for (std::uint32_t m = cell_start_[c]; m < cell_start_[c + 1]; ++m) {
         const std::uint32_t j = members_[m];
-        if (same_cell && j <= i) continue;
+        if (same_cell ? j <= i : j == i) continue;  // never a particle with its own image
         const Vec3 d = p.position(j) + shift[code] - xi;
         const double reach = ri + p.radius(j) + skin;
         if (d.squaredNorm() >= reach * reach) continue;

@@ -3,57 +3,15 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "dem/models/registry.hpp"
 #include "dem/system.hpp"
+#include "lab/random_addition.hpp"
 #include "stats/random.hpp"
 
 namespace liq::lab {
 namespace {
 using dem::Vec3;
-
-// Random sequential addition in a periodic cube: no overlaps at the start.
-std::vector<Vec3> random_addition(const std::vector<double>& r, double L, stats::Random& rng) {
-  double rmax = 0;
-  for (double x : r) rmax = std::max(rmax, x);
-  const int nc = std::max(1, int(L / (2 * rmax)));
-  const double w = L / nc;
-  std::unordered_map<long, std::vector<std::size_t>> grid;
-  auto key = [&](int a, int b, int c) {
-    auto m = [&](int q) { return ((q % nc) + nc) % nc; };
-    return (long(m(c)) * nc + m(b)) * nc + m(a);
-  };
-  std::vector<Vec3> x(r.size());
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    for (int attempt = 0;; ++attempt) {
-      if (attempt > 100000)
-        throw std::runtime_error("dense packing: random addition found no room; lower start_fraction");
-      const Vec3 p(rng.uniform(0, L), rng.uniform(0, L), rng.uniform(0, L));
-      const int ca = int(p.x() / w), cb = int(p.y() / w), cc = int(p.z() / w);
-      bool free = true;
-      for (int a = -1; a <= 1 && free; ++a)
-        for (int b = -1; b <= 1 && free; ++b)
-          for (int c = -1; c <= 1 && free; ++c) {
-            auto it = grid.find(key(ca + a, cb + b, cc + c));
-            if (it == grid.end()) continue;
-            for (std::size_t j : it->second) {
-              Vec3 d = x[j] - p;
-              for (int q = 0; q < 3; ++q) d[q] -= L * std::round(d[q] / L);
-              if (d.norm() < r[i] + r[j]) {
-                free = false;
-                break;
-              }
-            }
-          }
-      if (!free) continue;
-      x[i] = p;
-      grid[key(ca, cb, cc)].push_back(i);
-      break;
-    }
-  }
-  return x;
-}
 }  // namespace
 
 io::SpherePacking make_dense_packing(const DensePackingSpec& s, DensePackingReport* report) {
@@ -69,7 +27,7 @@ io::SpherePacking make_dense_packing(const DensePackingSpec& s, DensePackingRepo
     v_solid += 4.0 / 3.0 * std::numbers::pi * x * x * x;
   }
   const double L0 = std::cbrt(v_solid / s.start_fraction);
-  const auto x = random_addition(r, L0, rng);
+  const auto x = random_addition(r, Region{true, Vec3::Constant(L0)}, rng);
 
   dem::ContactModelSpec spec;
   spec.normal.params.values["kn"] = s.kn;

@@ -94,9 +94,9 @@ TEST(EngineInput, TimestepAboveTheStableStepNamesTheLimit) {
 TEST(EngineInput, PeriodicCellTooSmallForTheCutoff) {
   const auto m = linear_model({});
   dem::System s(m, m);
-  s.set_periodic_cell(Vec3(0.005, 0.02, 0.02));
+  s.set_periodic_cell(Vec3(0.004, 0.02, 0.02));
   s.add_particle(Vec3(0.001, 0.01, 0.01), 1e-3, 2640);
-  expect_error([&] { s.prepare(); }, {"periodic cell length L[0]", "3 * (2*r_max + skin)"});
+  expect_error([&] { s.prepare(); }, {"periodic cell length L[0]", "2 * (2*r_max + skin)"});
   expect_error([&] { s.set_periodic_cell(Vec3(0.01, 0.0, 0.01)); }, {"cell lengths"});
 }
 

@@ -1,0 +1,112 @@
+// Cyclic undrained loading at constant volume (paper 2.2-2.3, 3.2; DESIGN.md section 4).
+// Each step: forces -> the state at t (stresses, strain, ru; criteria; records) -> the axial
+// servo aims at sigma_r + q_target(phase) with the lateral boundary holding the volume exactly
+// -> advance -> the waveform clock moves the phase on by 2 pi dt/T_sim, slowed when the
+// inertial number (smoothed over ~100 steps) exceeds its bound; the walls are never capped, so
+// the target q is always delivered.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "lab/criteria.hpp"
+#include "lab/snapshots.hpp"
+#include "lab/stages.hpp"
+#include "lab/waveform.hpp"
+
+namespace liq::lab {
+
+void run_cyclic(LabContext& c, const TimeScale& ts) {
+  auto& sys = c.cell.system();
+  auto& res = c.result;
+  const auto& L = c.spec.loading;
+  const Waveform wave(L, c.spec.static_shear.q);
+  const bool reverses = wave.q_min() < 0;
+  LiquefactionCriteria crit(c.spec.criteria, reverses);
+  res.primary = crit.primary();
+  const double sigma_d = 0.5 * (wave.q_max() - wave.q_min());
+  const double v0 = c.cell.volume(), h0 = c.cell.height();
+  const double s3c = res.sigma3c;
+  const double two_pi = 2 * std::numbers::pi;
+  const double bound = c.spec.time_scaling.inertial_bound;
+  Snapshots snaps(c.spec.output, sys);
+
+  double phase = 0, sim_time = 0, next_record = 0, i_smooth = 0, clock = 1;
+  double q_prev = wave.q(0), slope_prev = 0;
+  long step = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+
+  auto record = [&](int event, const Stresses& st, double q_target, double eps_a, double ru,
+                    double i_now) {
+    StateRecord r;
+    r.event = event;
+    r.cycle = phase / two_pi;
+    r.time = r.cycle / L.frequency;
+    r.sim_time = sim_time;
+    r.eps_a = eps_a;
+    r.eps_v = c.cell.volumetric_strain(v0);
+    r.q_target = q_target;
+    r.q = st.q();
+    r.p = st.p();
+    r.sigma1 = st.axial;
+    r.sigma3 = st.radial;
+    r.du = s3c - st.radial;
+    r.ru = ru;
+    r.inertial = i_now;
+    measure_state(c.cell, c.spheres(), r);
+    (event == 0 ? res.series : res.extrema).push_back(r);
+    if (event != 0) res.q_error_max = std::max(res.q_error_max, std::abs(r.q - q_target) / sigma_d);
+  };
+
+  for (;; ++step) {
+    sys.compute_forces();
+    const Stresses st = c.cell.stresses();
+    const double cycle = phase / two_pi;
+    const double q_target = wave.q(phase);
+    const double eps_a = 1.0 - c.cell.height() / h0;
+    const double ru = (s3c - st.radial) / s3c;
+    const double i_now = inertial_number(c, c.servo.axial_rate(), st.p());
+    crit.update(cycle, ru, eps_a);
+    res.eps_v_max = std::max(res.eps_v_max, std::abs(c.cell.volumetric_strain(v0)));
+
+    const double slope = q_target - q_prev;
+    if (step > 1 && slope * slope_prev < 0) record(slope_prev > 0 ? 1 : 2, st, q_target, eps_a, ru, i_now);
+    if (cycle >= next_record) {
+      record(0, st, q_target, eps_a, ru, i_now);
+      next_record += c.spec.output.interval;
+    }
+    snaps.maybe_write(cycle, sys);
+    if (slope != 0) slope_prev = slope;
+    q_prev = q_target;
+    if (crit.primary_met() || cycle >= double(L.cycles)) break;
+
+    c.servo.apply_undrained(st, AxisControl::stress(st.radial + q_target), v0);
+    const double dt = sys.dt();
+    sys.advance();
+    sim_time += dt;
+    i_smooth += 0.01 * (i_now - i_smooth);
+    clock = i_smooth > bound ? bound / i_smooth : 1.0;
+    res.clock_min = std::min(res.clock_min, clock);
+    res.inertial_max = std::max(res.inertial_max, i_smooth);
+    phase += two_pi * dt / ts.T_sim * clock;
+    if (step % 2000 == 0) {
+      const double done = std::max(cycle, 1e-9);
+      c.progress.tick("cyclic", cycle, ru, eps_a, elapsed(), elapsed() / done * (double(L.cycles) - cycle));
+    }
+  }
+  res.cycles_run = phase / two_pi;
+  res.liquefied = crit.primary_met();
+  res.censored = !res.liquefied;
+  res.N_L = res.liquefied ? crit.primary_cycle() : double(L.cycles);
+  res.N_ru = crit.ru.cycle;
+  res.N_double_amplitude = crit.double_amplitude.cycle;
+  res.N_single_amplitude = crit.single_amplitude.cycle;
+  res.N_peak_strain = crit.peak_strain.cycle;
+  res.ru_peak = crit.ru_peak;
+  res.eps_peak = crit.eps_peak;
+  res.seconds_per_cycle = elapsed() / std::max(res.cycles_run, 1e-9);
+}
+
+}  // namespace liq::lab

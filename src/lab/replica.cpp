@@ -1,0 +1,120 @@
+#include "lab/replica.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "dem/error.hpp"
+#include "lab/density_limits.hpp"
+#include "lab/specimen.hpp"
+#include "lab/stages.hpp"
+
+namespace liq::lab {
+namespace {
+
+Progress* g_log = nullptr;  // density_limits logs through a plain function pointer
+void log_line(const std::string& s) {
+  if (g_log) g_log->info(s);
+}
+
+std::string fmt(const char* format, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+void run(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
+  const auto& m = spec.material;
+  const auto& sp = spec.specimen;
+  const double s3 = spec.consolidation.sigma3;
+
+  // Relative density against the DEM material's own limits (cached).
+  g_log = &progress;
+  const DensityLimits limits = density_limits(m, sp, s3, spec.cache_dir, &log_line);
+  g_log = nullptr;
+  res.e_min_dem = limits.e_min;
+  res.e_max_dem = limits.e_max;
+  res.e_min_lab = m.lab_e_min;
+  res.e_max_lab = m.lab_e_max;
+  res.Dr_target = sp.relative_density;
+  const double e_target = limits.void_ratio(sp.relative_density);
+  res.particles = particle_count(m, sp, e_target);
+
+  Specimen specimen =
+      sp.preparation == "friction"
+          ? prepare_by_friction(m, sp, res.particles, s3, limits.mu_for_void_ratio(e_target),
+                                std::uint64_t(sp.seed), ServoSettings{})
+          : prepare_by_radius_expansion(m, sp, res.particles, s3, e_target, std::uint64_t(sp.seed),
+                                        ServoSettings{});
+  res.d50 = specimen.d50;
+  res.mu_prep = specimen.mu_prep;
+  res.e_reached = specimen.void_ratio;
+  res.Dr_reached = limits.relative_density(specimen.void_ratio);
+  res.stages.push_back({"preparation", specimen.steps, specimen.equilibrium});
+
+  TriaxialCell& cell = *specimen.cell;
+  auto& sys = cell.system();
+  sys.set_local_damping(m.local_damping);
+  sys.set_timestep({spec.timestep.dt, spec.timestep.safety});
+  ServoSettings servo_settings;
+  servo_settings.alpha = spec.consolidation.servo_alpha;
+  Servo servo(cell, servo_settings);
+  LabContext ctx{spec, cell, servo, specimen.d50, progress, res};
+
+  consolidate(ctx);
+  sys.reset_ledger();  // preparation (friction change) injects energy no term records
+  apply_static_shear(ctx);
+
+  const auto& L = spec.loading;
+  const double amplitude = L.test == "cyclic" ? std::max(L.amplitude, 0.01 * s3) : 0.01 * s3;
+  const TimeScale ts = measure_time_scale(ctx, amplitude);
+  res.modulus = ts.modulus;
+  res.T1 = ts.T1;
+  res.T_sim = ts.T_sim;
+  res.dt = sys.dt();
+  res.dt_crit = sys.critical_timestep();
+  res.steps_per_cycle = ts.T_sim / sys.dt();
+  res.inertial_bound = spec.time_scaling.inertial_bound;
+
+  progress.info("specimen: " + std::to_string(res.particles) + " particles, d50 " +
+                fmt("%.3g mm", 1e3 * res.d50) + ", e " + fmt("%.4f", res.e_reached) + ", Dr " +
+                fmt("%.3f", res.Dr_reached) + " (target " + fmt("%.2f", res.Dr_target) +
+                "; DEM e_min " + fmt("%.4f", res.e_min_dem) + ", e_max " +
+                fmt("%.4f", res.e_max_dem) + "; lab e_min " + fmt("%.3g", res.e_min_lab) +
+                ", e_max " + fmt("%.3g", res.e_max_lab) + ")");
+  progress.info("dt/dt_crit " + fmt("%.3f", res.dt / res.dt_crit) + " (dt " +
+                fmt("%.3g s", res.dt) + "), inertial-number bound " +
+                fmt("%.1e", res.inertial_bound) + ", T_1 " + fmt("%.3g s", res.T1) + ", T_sim " +
+                fmt("%.3g s", res.T_sim) + " (T_I " + fmt("%.3g s", ts.T_I) + "), steps/cycle " +
+                fmt("%.0f", res.steps_per_cycle) + ", est. wall time/cycle " +
+                fmt("%.3g s", res.steps_per_cycle * ts.seconds_per_step));
+
+  if (L.test == "cyclic")
+    run_cyclic(ctx, ts);
+  else
+    run_monotonic(ctx, ts);
+
+  const auto l = sys.ledger();
+  res.ledger_error = l.boundary_work_abs > 0 ? std::abs(l.balance_error()) / l.boundary_work_abs : 0;
+}
+
+}  // namespace
+
+ReplicaResult run_replica(const io::ReplicaSpec& spec, Progress& progress) {
+  ReplicaResult res;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    run(spec, progress, res);
+  } catch (const std::exception& e) {
+    // Instability, non-finite numbers, a servo that does not converge: a failed replica with
+    // its reason, never a crash and never a result that looks like an outcome.
+    res.status = "failed";
+    res.reason = e.what();
+    res.liquefied = res.censored = false;  // the outcome fields mean nothing now
+    res.N_L = 0;
+  }
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace liq::lab

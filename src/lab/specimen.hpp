@@ -1,0 +1,65 @@
+#pragma once
+// Specimens (paper 3.4; DESIGN.md section 4): particle sizes from the material's grading curve
+// times the size scale, placed by random sequential addition in the periodic cell or in an
+// enlarged cylinder, then compressed isotropically by the servo to sigma'_3c with a friction
+// coefficient mu_prep ("friction during preparation"): mu_prep = 0 gives the densest packing
+// the DEM material reaches, a high mu_prep the loosest. Relative density is defined against
+// those DEM limits (density_limits.hpp), not the lab's e_min/e_max. The alternative
+// preparation, radius expansion, grows the radii at fixed boundary to the target void ratio
+// with the material's friction, then consolidates.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "io/replica_spec.hpp"
+#include "lab/servo.hpp"
+#include "lab/triaxial_cell.hpp"
+#include "measure/porosity.hpp"
+
+namespace liq::lab {
+
+struct Specimen {
+  std::unique_ptr<TriaxialCell> cell;
+  std::vector<measure::MeasurementSphere> spheres;  // for porosity (and Dr in a cylinder)
+  double d50 = 0;          // m, scaled
+  double void_ratio = 0;   // at the end of preparation
+  double mu_prep = 0;
+  long steps = 0;
+  Equilibrium equilibrium;
+};
+
+// The contact model of the material with another friction coefficient.
+dem::ContactModel with_friction(const dem::ContactModelSpec& spec, double mu);
+
+// Number of particles for the spec (periodic: given; cylinder: from the target void ratio).
+long particle_count(const io::MaterialSpec& m, const io::SpecimenSpec& s, double e_target);
+
+// Generates and compresses a specimen to sigma3 with friction mu_prep (the material's friction
+// is restored at the end, contacts as they are). Throws std::runtime_error if the servo does
+// not converge.
+Specimen prepare_by_friction(const io::MaterialSpec& m, const io::SpecimenSpec& s, long particles,
+                             double sigma3, double mu_prep, std::uint64_t seed,
+                             const ServoSettings& servo);
+
+// Radius expansion to the target void ratio inside a fixed boundary, then consolidation.
+Specimen prepare_by_radius_expansion(const io::MaterialSpec& m, const io::SpecimenSpec& s,
+                                     long particles, double sigma3, double e_target,
+                                     std::uint64_t seed, const ServoSettings& servo);
+
+// Measurement spheres for the specimen as it is now (paper fig. 10): periodic, n spheres of a
+// quarter of the smallest side; cylinder, n spheres on the axis at least 3 d50 from all walls.
+std::vector<measure::MeasurementSphere> measurement_spheres(const TriaxialCell& cell, long n,
+                                                            double d50);
+
+// Void ratio now: periodic, the whole cell; cylinder, the measurement spheres (>= 3 d50 from
+// the walls).
+double measured_void_ratio(const TriaxialCell& cell,
+                           const std::vector<measure::MeasurementSphere>& spheres);
+
+// Holds the given stresses (servo) until the stress error is below `tolerance` and the
+// unbalanced-force ratio below 1e-3 for 500 steps; returns the steps taken.
+long hold_until_equilibrium(TriaxialCell& cell, Servo& servo, AxisControl axial,
+                            AxisControl lateral, double tolerance, long max_steps,
+                            Equilibrium* out);
+
+}  // namespace liq::lab

@@ -1,0 +1,52 @@
+#pragma once
+// The stages of a triaxial test, run in order by run_replica() on one specimen. Each stage
+// ramps its target from where the last one left off and ends with an equilibrium check.
+#include <vector>
+
+#include "io/replica_spec.hpp"
+#include "lab/replica.hpp"
+#include "lab/servo.hpp"
+#include "lab/triaxial_cell.hpp"
+#include "measure/porosity.hpp"
+
+namespace liq::lab {
+
+struct LabContext {
+  const io::ReplicaSpec& spec;
+  TriaxialCell& cell;
+  Servo& servo;
+  double d50;  // m
+  Progress& progress;
+  ReplicaResult& result;
+  std::vector<measure::MeasurementSphere> spheres() const;  // as the specimen is now
+};
+
+// Isotropic consolidation to sigma'_3c with the material's friction (consolidation.cpp).
+void consolidate(LabContext& c);
+
+// Static deviator q_s: drained (anisotropic consolidation, then the valves close) or undrained
+// (the paper's PFC samples); sets result.sigma3c and result.du_static (static_shear.cpp).
+void apply_static_shear(LabContext& c);
+
+// The specimen's undrained axial modulus by a small strain step, its axial period T_1 and the
+// loading period T_sim = max(T_I, periods_T1 * T_1) (time_scaling.cpp).
+struct TimeScale {
+  double modulus = 0;  // Pa
+  double T1 = 0;       // s
+  double T_I = 0;      // s, period that keeps the inertial number at its bound
+  double T_sim = 0;    // s
+  double seconds_per_step = 0;  // wall time measured during the step test
+};
+TimeScale measure_time_scale(LabContext& c, double strain_amplitude_per_pa);
+
+// The inertial number I = eps_dot d50 sqrt(rho / max(p', 0.05 sigma'_3c)) (DESIGN.md 4).
+double inertial_number(const LabContext& c, double strain_rate, double p);
+
+// Cyclic undrained loading at constant volume until the primary liquefaction criterion or the
+// cycle limit (cyclic_loading.cpp).
+void run_cyclic(LabContext& c, const TimeScale& ts);
+
+// Monotonic undrained (CU) compression to the target axial strain (monotonic_loading.cpp).
+void run_monotonic(LabContext& c, const TimeScale& ts);
+
+}  // namespace liq::lab
