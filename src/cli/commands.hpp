@@ -4,4 +4,5 @@
 
 namespace liq::cli {
 void add_bench_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 }

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("liq ") + liq::kVersion);
   app.require_subcommand(1);
   liq::cli::add_bench_command(app);
+  liq::cli::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -104,7 +104,7 @@ double ConfigReader::number(const std::string& key, const Range& range,
   used_.insert(key);
   double x;
   if (!has(key)) {
-    if (!fallback) fail(key, "is required, range " + range.text());
+    if (!fallback) missing(key, "is required, range " + range.text());
     x = *fallback;
   } else {
     const YAML::Node c = child(key);
@@ -125,7 +125,7 @@ long ConfigReader::integer(const std::string& key, long lo, long hi, std::option
   long x;
   const std::string range = "integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (!has(key)) {
-    if (!fallback) fail(key, "is required, " + range);
+    if (!fallback) missing(key, "is required, " + range);
     x = *fallback;
   } else {
     const YAML::Node c = child(key);
@@ -148,7 +148,7 @@ bool ConfigReader::flag(const std::string& key, std::optional<bool> fallback) {
   used_.insert(key);
   bool x;
   if (!has(key)) {
-    if (!fallback) fail(key, "is required (true or false)");
+    if (!fallback) missing(key, "is required (true or false)");
     x = *fallback;
   } else {
     try {
@@ -165,7 +165,7 @@ std::string ConfigReader::text(const std::string& key, std::optional<std::string
   used_.insert(key);
   std::string x;
   if (!has(key)) {
-    if (!fallback) fail(key, "is required (text)");
+    if (!fallback) missing(key, "is required (text)");
     x = *fallback;
   } else {
     const YAML::Node c = child(key);
@@ -192,7 +192,7 @@ std::vector<double> ConfigReader::numbers(const std::string& key, const Range& r
   used_.insert(key);
   std::vector<double> out;
   if (!has(key)) {
-    if (!fallback) fail(key, "is required (a list of numbers in " + range.text() + ")");
+    if (!fallback) missing(key, "is required (a list of numbers in " + range.text() + ")");
     out = *fallback;
   } else {
     const YAML::Node c = child(key);
@@ -249,7 +249,7 @@ std::vector<std::pair<double, double>> ConfigReader::pairs(const std::string& ke
 
 ConfigReader ConfigReader::section(const std::string& key, bool required) {
   used_.insert(key);
-  if (!has(key) && required) fail(key, "is required (a map of keys)");
+  if (!has(key) && required) missing(key, "is required (a map of keys)");
   // An absent key is a "zombie" node in yaml-cpp: never copy or assign it, use a fresh map.
   YAML::Node c = has(key) ? child(key) : YAML::Node(YAML::NodeType::Map);
   if (!c.IsMap()) fail(key, "must be a map of keys");
@@ -260,6 +260,20 @@ ConfigReader ConfigReader::section(const std::string& key, bool required) {
 }
 
 void ConfigReader::accept(const std::string& key) { used_.insert(key); }
+
+void ConfigReader::missing(const std::string& key, const std::string& message) const {
+  // A required key is often only misspelt: point at the misspelling, it is the real error.
+  if (node_ && node_.IsMap())
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (has(k) && !used_.count(k) && k != key &&
+          edit_distance(k, key) <= std::max<std::size_t>(2, key.size() / 3))
+        throw ConfigError(file_ + ":" + std::to_string(std::max(it->first.Mark().line, 0) + 1) +
+                          ": unknown key '" + full(k) + "'; did you mean '" + key + "'? ('" +
+                          full(key) + "' " + message + ")");
+    }
+  fail(key, message);
+}
 
 void ConfigReader::finish() {
   const YAML::Node& n = node_;

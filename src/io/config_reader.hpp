@@ -72,6 +72,7 @@ class ConfigReader {
   YAML::Node child(const std::string& key) const;
   std::string full(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  [[noreturn]] void missing(const std::string& key, const std::string& message) const;
 
   YAML::Node node_;
   std::string file_, path_;

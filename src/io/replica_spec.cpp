@@ -187,6 +187,7 @@ ReplicaSpec read_replica_spec(const std::string& file, const std::vector<std::st
     ConfigReader x = r.section("timestep");
     s.timestep.safety = x.number("safety", {0.0, 1.0, true, false, ""}, 0.2);
     s.timestep.dt = x.number("dt", non_negative("s"), 0.0);
+    s.timestep.dt_where = x.where("dt");
     x.finish();
   }
   {
@@ -199,9 +200,8 @@ ReplicaSpec read_replica_spec(const std::string& file, const std::vector<std::st
   s.cache_dir = r.text("cache_dir", "");
   r.finish();
 
-  std::ostringstream src;
-  src << r.node();
-  s.source_yaml = src.str().empty() ? read_text(file) : src.str();
+  s.source_yaml = read_text(file);
+  s.overrides = overrides;
   YAML::Emitter out;
   out << r.resolved();
   s.resolved_yaml = out.c_str();

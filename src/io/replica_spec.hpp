@@ -76,6 +76,7 @@ struct TimeScalingSpec {
 struct TimestepSpec {
   double safety = 0.2;
   double dt = 0;  // s, 0 = automatic
+  std::string dt_where;  // "file:line: key 'timestep.dt'": the stable-step check reports it
 };
 
 struct OutputSpec {
@@ -86,7 +87,8 @@ struct OutputSpec {
 
 struct ReplicaSpec {
   std::string file;           // the config file
-  std::string source_yaml;    // the config as given (overrides applied)
+  std::string source_yaml;    // the config file's text, as given
+  std::vector<std::string> overrides;  // `--set key=value`, applied over source_yaml
   std::string resolved_yaml;  // every parameter, defaults included
   MaterialSpec material;
   SpecimenSpec specimen;

@@ -56,8 +56,8 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
     r.ru = ru;
     r.inertial = i_now;
     measure_state(c.cell, c.spheres(), r);
-    (event == 0 ? res.series : res.extrema).push_back(r);
-    if (event != 0) res.q_error_max = std::max(res.q_error_max, std::abs(r.q - q_target) / sigma_d);
+    (event == 1 || event == 2 ? res.extrema : res.series).push_back(r);
+    if (event == 1 || event == 2) res.q_error_max = std::max(res.q_error_max, std::abs(r.q - q_target) / sigma_d);
   };
 
   for (;; ++step) {
@@ -80,7 +80,10 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
     snaps.maybe_write(cycle, sys);
     if (slope != 0) slope_prev = slope;
     q_prev = q_target;
-    if (crit.primary_met() || cycle >= double(L.cycles)) break;
+    if (crit.primary_met() || cycle >= double(L.cycles)) {
+      record(3, st, q_target, eps_a, ru, i_now);  // the state the outcome was decided on
+      break;
+    }
 
     c.servo.apply_undrained(st, AxisControl::stress(st.radial + q_target), v0);
     const double dt = sys.dt();

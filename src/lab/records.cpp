@@ -10,7 +10,7 @@ namespace liq::lab {
 const std::vector<Field>& state_fields() {
   using R = StateRecord;
   static const std::vector<Field> f = {
-      {"event", "0 interval, 1 peak, 2 trough", &R::event},
+      {"event", "0 interval, 1 peak, 2 trough, 3 end of loading", &R::event},
       {"time", "s", &R::time},
       {"sim_time", "s", &R::sim_time},
       {"cycle", "cycles", &R::cycle},

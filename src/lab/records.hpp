@@ -10,7 +10,7 @@
 namespace liq::lab {
 
 struct StateRecord {
-  double event = 0;        // 0 interval, 1 peak, 2 trough
+  double event = 0;        // 0 interval, 1 peak, 2 trough, 3 end of loading
   double time = 0;         // s, physical time of the loading (phase / 2 pi f)
   double sim_time = 0;     // s, simulated time since the start of the stage
   double cycle = 0;        // cycles (fractional)

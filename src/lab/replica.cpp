@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dem/error.hpp"
+#include "io/config_reader.hpp"
 #include "lab/density_limits.hpp"
 #include "lab/specimen.hpp"
 #include "lab/stages.hpp"
@@ -29,6 +30,7 @@ void run(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
   const double s3 = spec.consolidation.sigma3;
 
   // Relative density against the DEM material's own limits (cached).
+  res.stage = "density limits";
   g_log = &progress;
   const DensityLimits limits = density_limits(m, sp, s3, spec.cache_dir, &log_line);
   g_log = nullptr;
@@ -40,6 +42,7 @@ void run(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
   const double e_target = limits.void_ratio(sp.relative_density);
   res.particles = particle_count(m, sp, e_target);
 
+  res.stage = "preparation";
   Specimen specimen =
       sp.preparation == "friction"
           ? prepare_by_friction(m, sp, res.particles, s3, limits.mu_for_void_ratio(e_target),
@@ -55,18 +58,30 @@ void run(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
   TriaxialCell& cell = *specimen.cell;
   auto& sys = cell.system();
   sys.set_local_damping(m.local_damping);
-  sys.set_timestep({spec.timestep.dt, spec.timestep.safety});
+  sys.set_timestep({0.0, spec.timestep.safety});
+  if (spec.timestep.dt > 0) {
+    // A given step must be stable for this specimen's contacts (known only now).
+    const double crit = sys.critical_timestep();
+    if (spec.timestep.dt > crit)
+      throw io::ConfigError(spec.timestep.dt_where + " = " + fmt("%.4g s", spec.timestep.dt) +
+                            " is above the stable step of this specimen; valid range (0, " +
+                            fmt("%.4g", crit) + "] s (or 0: automatic)");
+    sys.set_timestep({spec.timestep.dt, spec.timestep.safety});
+  }
   ServoSettings servo_settings;
   servo_settings.alpha = spec.consolidation.servo_alpha;
   Servo servo(cell, servo_settings);
   LabContext ctx{spec, cell, servo, specimen.d50, progress, res};
 
+  res.stage = "consolidation";
   consolidate(ctx);
   sys.reset_ledger();  // preparation (friction change) injects energy no term records
+  res.stage = "static shear";
   apply_static_shear(ctx);
 
   const auto& L = spec.loading;
   const double amplitude = L.test == "cyclic" ? std::max(L.amplitude, 0.01 * s3) : 0.01 * s3;
+  res.stage = "time scaling";
   const TimeScale ts = measure_time_scale(ctx, amplitude);
   res.modulus = ts.modulus;
   res.T1 = ts.T1;
@@ -89,6 +104,7 @@ void run(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
                 fmt("%.0f", res.steps_per_cycle) + ", est. wall time/cycle " +
                 fmt("%.3g s", res.steps_per_cycle * ts.seconds_per_step));
 
+  res.stage = L.test == "cyclic" ? "cyclic loading" : "monotonic loading";
   if (L.test == "cyclic")
     run_cyclic(ctx, ts);
   else
@@ -109,7 +125,7 @@ ReplicaResult run_replica(const io::ReplicaSpec& spec, Progress& progress) {
     // Instability, non-finite numbers, a servo that does not converge: a failed replica with
     // its reason, never a crash and never a result that looks like an outcome.
     res.status = "failed";
-    res.reason = e.what();
+    res.reason = "in " + res.stage + ": " + e.what();
     res.liquefied = res.censored = false;  // the outcome fields mean nothing now
     res.N_L = 0;
   }

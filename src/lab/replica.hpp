@@ -22,6 +22,7 @@ struct StageCheck {
 struct ReplicaResult {
   std::string status = "ok";  // "ok" or "failed" (never a fake result)
   std::string reason;         // why it failed
+  std::string stage;          // the stage running when it ended (the last one when ok)
   // Outcome (cyclic): cycles to liquefaction by the primary criterion; the cycle limit when
   // censored (then "N_L > limit").
   bool liquefied = false, censored = false;

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "lab/stages.hpp"
 #include "measure/contacts.hpp"
@@ -9,8 +10,10 @@
 
 namespace liq::lab {
 
-// A step of 1e-5 axial strain at constant volume (200 steps), held 2000 steps: the undrained
-// axial modulus M = dsigma_a/deps_a; then the step is undone. T_1 = 4 H sqrt(rho_bulk / M), the
+// A step of 1e-5 axial strain at constant volume (200 steps), held 2000 steps, then undone and
+// held again: the undrained axial modulus M = dsigma_a/deps_a, with the stress drift of the held
+// specimen (creep under a static deviator) removed by averaging the windows before and after,
+// which lie symmetrically in time about the stepped one. T_1 = 4 H sqrt(rho_bulk / M), the
 // period of the specimen's first axial mode; T_sim = max(T_I, periods_T1 T_1), where T_I keeps
 // the inertial number at its bound for a strain amplitude sigma_d / M.
 TimeScale measure_time_scale(LabContext& c, double stress_amplitude) {
@@ -29,18 +32,21 @@ TimeScale measure_time_scale(LabContext& c, double stress_amplitude) {
     return mean;
   };
   const auto t0 = std::chrono::steady_clock::now();
-  const double before = run(window, 0.0);
+  const double before = run(hold, 0.0);
   const double h = c.cell.height();
   run(move, step / (move * sys.dt()));
-  const double after = run(hold, 0.0);
+  const double stepped = run(hold, 0.0);
   const double eps = 1.0 - c.cell.height() / h;
   run(move, -eps / (move * sys.dt()));
-  run(hold / 2, 0.0);
+  const double after = run(hold, 0.0);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   TimeScale ts;
-  ts.seconds_per_step = secs / double(window + 2 * move + hold + hold / 2);
-  ts.modulus = std::max((after - before) / eps, 1.0);
+  ts.seconds_per_step = secs / double(3 * hold + 2 * move);
+  ts.modulus = (stepped - 0.5 * (before + after)) / eps;
+  if (!(ts.modulus > 0) || !std::isfinite(ts.modulus))
+    throw std::runtime_error("time scaling: the undrained step test found no stiffness (M = " +
+                             std::to_string(ts.modulus) + " Pa); the specimen is not in equilibrium");
   const auto contacts = measure::current_contacts(sys);
   const double solid = measure::solid_volume(sys, contacts) / c.cell.volume();
   const double rho_bulk = c.spec.material.particle_density * solid;

@@ -1,0 +1,111 @@
+// `liq run CONFIG -o replica.h5 [--set key.path=value ...]`: one virtual triaxial test end to
+// end (issue 3). Information and progress go to stderr; the last stdout line is the result.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include "cli/commands.hpp"
+#include "io/config_reader.hpp"
+#include "io/replica_spec.hpp"
+#include "lab/replica.hpp"
+#include "lab/replica_file.hpp"
+
+namespace liq::cli {
+namespace {
+
+struct RunOptions {
+  std::string config;
+  std::string output = "replica.h5";
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+// Progress on stderr: one line rewritten in place on a terminal, a line every ~10 s otherwise.
+class StderrProgress : public lab::Progress {
+ public:
+  explicit StderrProgress(bool quiet) : quiet_(quiet), tty_(::isatty(2)) {}
+  void info(const std::string& s) override {
+    if (quiet_) return;
+    end_line();
+    std::fprintf(stderr, "%s\n", s.c_str());
+  }
+  void tick(const std::string& stage, double cycle, double ru, double eps_a, double elapsed,
+            double remaining) override {
+    if (quiet_) return;
+    if (!tty_ && elapsed - last_ < 10) return;
+    last_ = elapsed;
+    std::fprintf(stderr, "%s%s cycle %.2f  ru %.3f  eps_a %.4f  elapsed %.0f s  to finish <= %.0f s%s",
+                 tty_ ? "\r" : "", stage.c_str(), cycle, ru, eps_a, elapsed, remaining,
+                 tty_ ? "   " : "\n");
+    open_ = tty_;
+  }
+  void end_line() {
+    if (open_) std::fputc('\n', stderr);
+    open_ = false;
+  }
+
+ private:
+  bool quiet_, tty_, open_ = false;
+  double last_ = -1e9;
+};
+
+std::string count(double n) {
+  if (n < 0) return "none";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", n);
+  return b;
+}
+
+int run(const RunOptions& o) {
+  io::ReplicaSpec spec;
+  try {
+    spec = io::read_replica_spec(o.config, o.overrides);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "liq run: %s\n", e.what());
+    return 2;
+  }
+  StderrProgress progress(o.quiet);
+  const lab::ReplicaResult r = lab::run_replica(spec, progress);
+  progress.end_line();
+  try {
+    lab::write_replica_file(o.output, spec, r);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "liq run: cannot write %s: %s\n", o.output.c_str(), e.what());
+    return 4;
+  }
+  std::fprintf(stderr, "wrote %s (%.1f s, %ld particles)\n", o.output.c_str(), r.wall_seconds, r.particles);
+  if (r.status != "ok") {
+    std::printf("status=failed reason=\"%s\"\n", r.reason.c_str());
+    return 3;
+  }
+  if (spec.loading.test == "monotonic") {
+    std::printf("peak_q=%.6g initial_modulus=%.6g eps_a=%.4f du_end=%.6g\n", r.peak_q, r.initial_modulus,
+                r.series.empty() ? 0.0 : r.series.back().eps_a, r.series.empty() ? 0.0 : r.series.back().du);
+    return 0;
+  }
+  std::printf("N_L=%.2f ru_peak=%.3f liquefied=%d censored=%d primary=%s N_ru=%s N_double_amplitude=%s "
+              "N_single_amplitude=%s N_peak_strain=%s\n",
+              r.N_L, r.ru_peak, int(r.liquefied), int(r.censored), r.primary.c_str(), count(r.N_ru).c_str(),
+              count(r.N_double_amplitude).c_str(), count(r.N_single_amplitude).c_str(),
+              count(r.N_peak_strain).c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  auto* cmd = app.add_subcommand("run", "one virtual triaxial test (a replica) end to end");
+  cmd->add_option("config", o->config, "replica config (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "replica HDF5 file to write");
+  cmd->add_option("--set", o->overrides, "override a config key: key.path=value (repeatable)");
+  cmd->add_flag("-q,--quiet", o->quiet, "no information or progress lines");
+  cmd->callback([o] {
+    const int rc = run(*o);
+    if (rc) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace liq::cli

@@ -1,0 +1,84 @@
+#pragma once
+// A thin owner of HDF5 C API handles: files, groups, 1-D double datasets with a unit attribute,
+// string datasets and scalar attributes. Every call is checked; a failure throws with the path.
+// Only what the replica and study files need (their layout is in README.md).
+#include <hdf5.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace liq::io {
+
+class H5Error : public std::runtime_error {
+ public:
+  explicit H5Error(const std::string& what) : std::runtime_error(what) {}
+};
+
+// One hid_t with its closing function; moves, never copies.
+class H5Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  H5Handle() = default;
+  H5Handle(hid_t id, Closer close, const std::string& what);
+  H5Handle(H5Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
+  H5Handle& operator=(H5Handle&& o) noexcept;
+  H5Handle(const H5Handle&) = delete;
+  H5Handle& operator=(const H5Handle&) = delete;
+  ~H5Handle();
+  hid_t id() const { return id_; }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer close_ = nullptr;
+};
+
+class H5Group {
+ public:
+  H5Group(H5Handle h, std::string path) : h_(std::move(h)), path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+  hid_t id() const { return h_.id(); }
+
+  H5Group create_group(const std::string& name) const;
+  H5Group open_group(const std::string& name) const;
+  bool has(const std::string& name) const;
+  std::vector<std::string> children() const;
+
+  // Datasets.
+  void write(const std::string& name, const std::vector<double>& values, const std::string& unit) const;
+  void write(const std::string& name, const std::vector<long>& values) const;
+  void write_text(const std::string& name, const std::string& text) const;
+  std::vector<double> read_doubles(const std::string& name) const;
+  std::vector<long> read_longs(const std::string& name) const;
+  std::string read_text(const std::string& name) const;
+  std::string dataset_unit(const std::string& name) const;
+
+  // Attributes of this group.
+  void attr(const std::string& name, double value) const;
+  void attr(const std::string& name, long value) const;
+  void attr(const std::string& name, const std::string& value) const;
+  double attr_double(const std::string& name) const;
+  long attr_long(const std::string& name) const;
+  std::string attr_text(const std::string& name) const;
+  bool has_attr(const std::string& name) const;
+
+ private:
+  H5Handle h_;
+  std::string path_;
+};
+
+class H5File {
+ public:
+  static H5File create(const std::string& path);  // truncates
+  static H5File open_read(const std::string& path);
+  H5Group root() const;
+  const std::string& path() const { return path_; }
+  void flush() const;
+
+ private:
+  H5File(H5Handle h, std::string path) : h_(std::move(h)), path_(std::move(path)) {}
+  H5Handle h_;
+  std::string path_;
+};
+
+}  // namespace liq::io

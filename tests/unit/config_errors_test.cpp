@@ -1,0 +1,115 @@
+// Bad configuration (issue 3, acceptance 10): each mistake gives one error naming the file, the
+// line, the key and the valid range, before any work is done (the stable-step check, which
+// needs the specimen's contacts, as the replica's failure reason).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "io/config_reader.hpp"
+#include "support/lab_fixtures.hpp"
+
+namespace liq::test {
+namespace {
+namespace fs = std::filesystem;
+
+// The quick config copied to a scratch file with one line replaced; returns its path.
+std::string quick_with(const std::string& from, const std::string& to) {
+  std::ifstream in(config_path("quick.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  // The material path is relative to the config: point it back at configs/materials.
+  const std::string mat = "material: materials/";
+  text.replace(text.find(mat), mat.size(), "material: " + config_path("materials/"));
+  const fs::path dir = fs::temp_directory_path() / ("liq-config-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "bad.yaml";
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+int line_of(const std::string& file, const std::string& fragment) {
+  std::ifstream in(file);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.find(fragment) != std::string::npos) return n;
+  }
+  return -1;
+}
+
+std::string error_of(const std::string& file, std::vector<std::string> overrides = {}) {
+  try {
+    io::read_replica_spec(file, overrides);
+  } catch (const io::ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << file;
+  return "";
+}
+
+void expect_all(const std::string& what, std::initializer_list<std::string> fragments) {
+  for (const auto& f : fragments) EXPECT_NE(what.find(f), std::string::npos) << "'" << f << "' missing in: " << what;
+}
+
+TEST(ConfigErrors, UnknownKeySuggestsTheNearestValidKey) {
+  const std::string f = quick_with("  seed: 1", "  sede: 1");
+  expect_all(error_of(f), {f + ":" + std::to_string(line_of(f, "sede")) + ":", "unknown key 'specimen.sede'",
+                           "did you mean 'seed'", "valid here:"});
+}
+
+TEST(ConfigErrors, MisspeltRequiredKeyIsReportedAsTheMisspelling) {
+  const std::string f = quick_with("relative_density: 0.4", "relativ_density: 0.4");
+  expect_all(error_of(f), {f + ":" + std::to_string(line_of(f, "relativ_density")) + ":",
+                           "unknown key 'specimen.relativ_density'", "did you mean 'relative_density'",
+                           "range [0, 1]"});
+}
+
+TEST(ConfigErrors, WrongType) {
+  const std::string f = quick_with("frequency: 1.0", "frequency: fast");
+  expect_all(error_of(f), {f + ":" + std::to_string(line_of(f, "frequency")) + ":", "'loading.frequency'",
+                           "'fast' is not a number", "range (0, inf) Hz"});
+  const std::string g = quick_with("particles: 600", "particles: [600]");
+  expect_all(error_of(g), {g + ":" + std::to_string(line_of(g, "particles")) + ":", "'specimen.particles'",
+                           "must be an integer in [50, 10000000]"});
+}
+
+TEST(ConfigErrors, RelativeDensityOutsideZeroOne) {
+  for (const char* v : {"1.5", "-0.1"}) {
+    const std::string f = quick_with("relative_density: 0.4", std::string("relative_density: ") + v);
+    expect_all(error_of(f), {f + ":" + std::to_string(line_of(f, "relative_density")) + ":",
+                             "'specimen.relative_density'", std::string("= ") + v, "outside [0, 1]"});
+  }
+}
+
+TEST(ConfigErrors, NegativeFrequency) {
+  const std::string f = quick_with("frequency: 1.0", "frequency: -2.0");
+  expect_all(error_of(f), {f + ":" + std::to_string(line_of(f, "frequency")) + ":", "'loading.frequency'",
+                           "= -2", "outside (0, inf) Hz"});
+}
+
+TEST(ConfigErrors, OverrideErrorsNameTheOverride) {
+  const std::string what = error_of(config_path("quick.yaml"), {"loading.amplitude=-5"});
+  expect_all(what, {"quick.yaml (--set loading.amplitude)", "'loading.amplitude'", "outside (0, inf) Pa"});
+  expect_all(error_of(config_path("quick.yaml"), {"loading.amplitud=5"}),
+             {"(--set loading.amplitud)", "did you mean 'amplitude'"});
+}
+
+// The stable step depends on the specimen's contacts, so it is checked once the specimen exists:
+// the replica stops, marked failed, with the located message (never runs unstable).
+TEST(ConfigErrors, TimestepAboveTheStableStep) {
+  const std::string f = quick_with("output:", "timestep:\n  dt: 1.0e-5\noutput:");
+  auto spec = io::read_replica_spec(f, {"cache_dir=" + test_cache_dir()});
+  const auto res = run_quiet(spec);
+  EXPECT_EQ(res.status, "failed");
+  expect_all(res.reason, {f + ":" + std::to_string(line_of(f, "dt:")) + ":", "'timestep.dt'", "= 1e-05 s",
+                          "above the stable step", "valid range (0, "});
+  EXPECT_FALSE(res.liquefied);
+  EXPECT_FALSE(res.censored);
+}
+
+}  // namespace
+}  // namespace liq::test
