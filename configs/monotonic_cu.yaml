@@ -14,4 +14,4 @@ loading:
   test: monotonic
   axial_strain: 0.05
 output:
-  interval: 1.0             # records every 1e-4 axial strain
+  interval: 1.0e-4          # axial strain between records

@@ -1,7 +1,9 @@
 # The paper's silty sand with the contact stiffness in modulus form, kn = 2 E_c Rbar, so that a
-# size-scaled specimen keeps the soil's skeleton modulus (DESIGN.md section 3). E_c = 150 MPa
-# gives an initial CU modulus of the order of Table 3's 92-98 MPa at 100 kPa; the calibration
-# loop refines it against the measured monotonic test. Everything else as silty_sand.yaml.
+# size-scaled specimen keeps the soil's skeleton modulus (DESIGN.md section 3). Measured with
+# E_c = 150 MPa (configs/monotonic_cu.yaml, Dr 0.4, 100 kPa): initial CU modulus 33 MPa and peak
+# q 39 kPa at 5%, against Table 3's 92-98 MPa and 285 kPa: loose frictional spheres are softer
+# and weaker than the silty sand; closing that gap is the calibration loop's job, not a guess
+# here. Everything else as silty_sand.yaml.
 name: silty_sand_modulus
 lab:
   specific_gravity: 2.64

@@ -192,7 +192,11 @@ ReplicaSpec read_replica_spec(const std::string& file, const std::vector<std::st
   }
   {
     ConfigReader x = r.section("output");
-    s.output.interval = x.number("interval", {0.0, 10.0, true, false, "cycles"}, 0.05);
+    // Cyclic: cycles between interval records; monotonic: axial strain between records.
+    if (s.loading.test == "monotonic")
+      s.output.interval = x.number("interval", {0.0, 0.01, true, false, "axial strain"}, 1e-4);
+    else
+      s.output.interval = x.number("interval", {0.0, 10.0, true, false, "cycles"}, 0.05);
     s.output.vtk_cycles = x.numbers("vtk_cycles", non_negative("cycles"), std::vector<double>{});
     s.output.vtk_dir = x.text("vtk_dir", "");
     x.finish();

@@ -80,7 +80,7 @@ struct TimestepSpec {
 };
 
 struct OutputSpec {
-  double interval = 0.05;         // cycles between interval records (monotonic: strain 1e-4 x this)
+  double interval = 0.05;         // cycles between interval records (monotonic: axial strain)
   std::vector<double> vtk_cycles;  // snapshot cycles
   std::string vtk_dir;             // "" = no snapshots
 };

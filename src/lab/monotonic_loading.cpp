@@ -1,7 +1,7 @@
 // Monotonic undrained (CU) compression at constant volume to the target axial strain (paper
 // 3.5: strain-controlled, quasi-static, stopped at 5%). The strain rate keeps the inertial
 // number at half its bound for the current p' (so it slows as p' drops) and below 1e-3 strain
-// per periods_T1 * T_1. Records every 1e-4 strain (scaled by output.interval / 0.05): q, du,
+// per periods_T1 * T_1. Records every output.interval of axial strain (1e-4): q, du,
 // p' against eps_a; the result gives the peak q and the initial modulus, the slope of q
 // against eps_a over the first 0.05% (least squares through the origin).
 #include <algorithm>
@@ -21,7 +21,7 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
   const double bound = c.spec.time_scaling.inertial_bound;
   const double rho = c.spec.material.particle_density;
   const double target = c.spec.loading.axial_strain;
-  const double every = 1e-4 * c.spec.output.interval / 0.05;
+  const double every = c.spec.output.interval;
   const double rate_t1 = 1e-3 / (c.spec.time_scaling.periods_T1 * ts.T1);
   Snapshots snaps(c.spec.output, sys);
   double sim_time = 0, next_record = 0, sxy = 0, sxx = 0;

@@ -6,17 +6,11 @@
 
 #include "dem/error.hpp"
 #include "io/config_reader.hpp"
-#include "lab/density_limits.hpp"
 #include "lab/specimen.hpp"
 #include "lab/stages.hpp"
 
 namespace liq::lab {
 namespace {
-
-Progress* g_log = nullptr;  // density_limits logs through a plain function pointer
-void log_line(const std::string& s) {
-  if (g_log) g_log->info(s);
-}
 
 std::string fmt(const char* format, double x) {
   char buf[64];
@@ -26,35 +20,9 @@ std::string fmt(const char* format, double x) {
 
 void run(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
   const auto& m = spec.material;
-  const auto& sp = spec.specimen;
   const double s3 = spec.consolidation.sigma3;
 
-  // Relative density against the DEM material's own limits (cached).
-  res.stage = "density limits";
-  g_log = &progress;
-  const DensityLimits limits = density_limits(m, sp, s3, spec.cache_dir, &log_line);
-  g_log = nullptr;
-  res.e_min_dem = limits.e_min;
-  res.e_max_dem = limits.e_max;
-  res.e_min_lab = m.lab_e_min;
-  res.e_max_lab = m.lab_e_max;
-  res.Dr_target = sp.relative_density;
-  const double e_target = limits.void_ratio(sp.relative_density);
-  res.particles = particle_count(m, sp, e_target);
-
-  res.stage = "preparation";
-  Specimen specimen =
-      sp.preparation == "friction"
-          ? prepare_by_friction(m, sp, res.particles, s3, limits.mu_for_void_ratio(e_target),
-                                std::uint64_t(sp.seed), ServoSettings{})
-          : prepare_by_radius_expansion(m, sp, res.particles, s3, e_target, std::uint64_t(sp.seed),
-                                        ServoSettings{});
-  res.d50 = specimen.d50;
-  res.mu_prep = specimen.mu_prep;
-  res.e_reached = specimen.void_ratio;
-  res.Dr_reached = limits.relative_density(specimen.void_ratio);
-  res.stages.push_back({"preparation", specimen.steps, specimen.equilibrium});
-
+  Specimen specimen = prepare_specimen(spec, progress, res);
   TriaxialCell& cell = *specimen.cell;
   auto& sys = cell.system();
   sys.set_local_damping(m.local_damping);

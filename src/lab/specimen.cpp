@@ -40,12 +40,14 @@ std::vector<measure::MeasurementSphere> measurement_spheres(const TriaxialCell& 
     }
     return out;
   }
-  // Cylinder: spheres on the axis, at least 3 d50 from the lateral wall and the plates.
+  // Cylinder: spheres on the axis, at least 3 d50 from the lateral wall and the plates, as
+  // large as that allows (they may overlap): small spheres hold few particles and their
+  // porosity is too noisy to set a relative density with.
   const auto& w = s.walls();
   const auto& cyl = std::get<dem::CylinderWall>(w[2].shape);
   const double z0 = std::get<dem::PlaneWall>(w[0].shape).point.z();
   const double H = cell.height();
-  const double R = std::min(cyl.radius - 3 * d50, 0.5 * (H - 6 * d50) / double(n));
+  const double R = std::min(cyl.radius - 3 * d50, 0.5 * (H - 6 * d50));
   if (R < d50)
     throw std::runtime_error("specimen too small for measurement spheres 3 d50 from the walls");
   const double span = H - 6 * d50 - 2 * R;
@@ -144,8 +146,6 @@ long hold_until_equilibrium(TriaxialCell& cell, Servo& servo, AxisControl axial,
     servo.apply(st, axial, lateral);
     s.advance();
     if (k % 100 == 0) ratio = unbalanced_ratio(s);
-    if (std::getenv("LIQ_DEBUG_SERVO") && k % 20000 == 0)
-      std::fprintf(stderr, "servo %ld: axial %.4g lateral %.4g %.4g error %.3g ratio %.3g rate %.3g dt %.3g V %.4g\n", k, st.axial, st.lateral_x, st.lateral_y, error, ratio, servo.axial_rate(), s.dt(), cell.volume());
     good = (error < tolerance && ratio < 1e-3) ? good + 1 : 0;
     if (good >= 500) break;
   }

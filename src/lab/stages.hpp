@@ -11,6 +11,12 @@
 
 namespace liq::lab {
 
+struct Specimen;
+
+// The DEM material's density limits (cached) and a specimen prepared at the target Dr against
+// them; fills the specimen fields of the result (preparation.cpp).
+Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res);
+
 struct LabContext {
   const io::ReplicaSpec& spec;
   TriaxialCell& cell;

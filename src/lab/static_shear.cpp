@@ -34,24 +34,39 @@ void apply_static_shear(LabContext& c) {
                                                 &check.equilibrium);
     c.result.sigma3c = c.cell.stresses().radial;
   } else {
+    // du is the drop of the lateral stress from its mean over a window before the ramp to its
+    // mean over the accepted window after it (the consolidation stage holds the stress to its
+    // tolerance only, which is not fine enough for a 1 kPa step).
     const double v0 = c.cell.volume();
+    const long window = 500;
+    double before = 0, after = 0;
+    for (long k = 0; k < window; ++k) {
+      sys.compute_forces();
+      const Stresses st = c.cell.stresses();
+      before += st.radial / double(window);
+      c.servo.apply_undrained(st, AxisControl::stress(st.radial), v0);
+      sys.advance();
+    }
     long k = 0, good = 0;
     double error = 1;
-    for (; k < ramp + 2000000 && good < 500; ++k) {
+    for (; k < ramp + 2000000 && good < window; ++k) {
       sys.compute_forces();
       const Stresses st = c.cell.stresses();
       const double q_target = ss.q * std::min(1.0, double(k + 1) / double(ramp));
       c.servo.apply_undrained(st, AxisControl::stress(st.radial + q_target), v0);
       sys.advance();
       error = std::abs(st.q() - ss.q) / ss.q;
-      good = (k >= ramp && error < c.spec.consolidation.tolerance) ? good + 1 : 0;
+      const bool ok = k >= ramp && error < c.spec.consolidation.tolerance;
+      after = ok ? after + st.radial : 0;
+      good = ok ? good + 1 : 0;
     }
-    check.steps = k;
+    after /= double(std::max(good, 1L));
+    check.steps = window + k;
     check.equilibrium.stress_error = error;
     check.equilibrium.unbalanced_ratio = unbalanced_ratio(sys);
     check.equilibrium.kinetic = sys.ledger().kinetic;
-    c.result.du_static = s3 - c.cell.stresses().radial;
-    c.result.sigma3c = s3;  // ru counts from the consolidation stress when shear is undrained
+    c.result.du_static = before - after;
+    c.result.sigma3c = before;  // ru counts from the consolidated lateral stress
   }
   c.result.stages.push_back(check);
 }

@@ -1,0 +1,82 @@
+#include <cmath>
+#include <string>
+
+#include "lab/density_limits.hpp"
+#include "lab/specimen.hpp"
+#include "lab/stages.hpp"
+
+namespace liq::lab {
+namespace {
+
+Progress* g_log = nullptr;  // density_limits logs through a plain function pointer
+void log_line(const std::string& s) {
+  if (g_log) g_log->info(s);
+}
+
+// The table e(mu_prep) is one reference packing's; another seed's packing at the same friction
+// comes out a few hundredths looser or denser (a Dr error of up to ~0.2 at 600 particles). So
+// the friction is corrected: each attempt aims at the table's void ratio shifted by the last
+// attempt's error, from the same initial packing, until Dr is within kDrTolerance (at most
+// kAttempts preparations; the closest is kept).
+constexpr double kDrTolerance = 0.015;
+constexpr int kAttempts = 5;
+
+Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec& sp, long n,
+                               double s3, const DensityLimits& limits, double e_target,
+                               Progress& progress) {
+  const double tolerance = kDrTolerance * (limits.e_max - limits.e_min);
+  double aim = e_target, last_mu = -1;
+  long steps = 0;
+  Specimen best;
+  for (int k = 0; k < kAttempts; ++k) {
+    const double mu = limits.mu_for_void_ratio(aim);
+    if (mu == last_mu) break;  // clamped at a table end: this seed cannot get closer
+    Specimen s = prepare_by_friction(m, sp, n, s3, mu, std::uint64_t(sp.seed), ServoSettings{});
+    steps += s.steps;
+    const double error = s.void_ratio - e_target;
+    progress.info("preparation attempt " + std::to_string(k + 1) + ": mu_prep " + std::to_string(mu) +
+                  ", Dr " + std::to_string(limits.relative_density(s.void_ratio)));
+    if (!best.cell || std::abs(error) < std::abs(best.void_ratio - e_target)) best = std::move(s);
+    if (std::abs(error) <= tolerance) break;
+    aim -= error;
+    last_mu = mu;
+  }
+  best.steps = steps;
+  return best;
+}
+
+}  // namespace
+
+Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
+  const auto& m = spec.material;
+  const auto& sp = spec.specimen;
+  const double s3 = spec.consolidation.sigma3;
+
+  // Relative density against the DEM material's own limits (cached).
+  res.stage = "density limits";
+  g_log = &progress;
+  const DensityLimits limits = density_limits(m, sp, s3, spec.cache_dir, &log_line);
+  g_log = nullptr;
+  res.e_min_dem = limits.e_min;
+  res.e_max_dem = limits.e_max;
+  res.e_min_lab = m.lab_e_min;
+  res.e_max_lab = m.lab_e_max;
+  res.Dr_target = sp.relative_density;
+  const double e_target = limits.void_ratio(sp.relative_density);
+  res.particles = particle_count(m, sp, e_target);
+
+  res.stage = "preparation";
+  Specimen specimen =
+      sp.preparation == "friction"
+          ? prepare_at_void_ratio(m, sp, res.particles, s3, limits, e_target, progress)
+          : prepare_by_radius_expansion(m, sp, res.particles, s3, e_target, std::uint64_t(sp.seed),
+                                        ServoSettings{});
+  res.d50 = specimen.d50;
+  res.mu_prep = specimen.mu_prep;
+  res.e_reached = specimen.void_ratio;
+  res.Dr_reached = limits.relative_density(specimen.void_ratio);
+  res.stages.push_back({"preparation", specimen.steps, specimen.equilibrium});
+  return specimen;
+}
+
+}  // namespace liq::lab
