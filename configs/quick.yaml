@@ -1,6 +1,7 @@
 # Quick replica: a small periodic specimen of loose silty sand (Dr 0.4 against the DEM's own
-# e_min/e_max) under two-way (seismic-like) cyclic loading. Liquefies (ru >= 0.95) in about
-# 6-7 cycles, ~10 s on one core (plus ~25 s once per machine for the cached density limits).
+# e_min/e_max) under two-way (seismic-like) cyclic loading. Seed 1 liquefies (ru >= 0.95) in
+# 2.5 cycles, ~6 s on one core (plus ~30 s once per machine for the cached density limits);
+# seeds 2-6 take 2-17 cycles or more: 600 spheres at one Dr still differ in fabric.
 # Sizes are scaled up 17.6x (d50 ~ 2.5 mm) keeping the grading's shape.
 material: materials/silty_sand_modulus.yaml
 specimen:
@@ -17,8 +18,8 @@ loading:
   test: cyclic
   waveform: two_way_sine
   frequency: 1.0            # Hz
-  amplitude: 25.0e3         # Pa, sigma_d (CSR = sigma_d / 2 sigma'_3c = 0.125)
-  cycles: 60
+  amplitude: 35.0e3         # Pa, sigma_d (CSR = sigma_d / 2 sigma'_3c = 0.175)
+  cycles: 40
 liquefaction:
   primary: auto             # two-way wave: ru >= 0.95 or 5% double amplitude
 output:

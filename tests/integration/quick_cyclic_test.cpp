@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -24,14 +25,25 @@ struct CliRun {
   std::string file;
 };
 
+std::string vtk_dir() { return std::string(LIQ_BINARY_DIR) + "/test-quick-vtk"; }
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 // The command of the README, in a scratch directory of the build tree.
 const CliRun& quick_run() {
   static const CliRun run = [] {
     CliRun r;
     r.file = std::string(LIQ_BINARY_DIR) + "/test-quick-replica.h5";
     std::remove(r.file.c_str());
+    std::filesystem::remove_all(vtk_dir());
     const std::string cmd = std::string(LIQ_BINARY_DIR) + "/liq run " + config_path("quick.yaml") +
-                            " -o " + r.file + " --set cache_dir=" + test_cache_dir() + " 2>&1";
+                            " -o " + r.file + " --set cache_dir=" + test_cache_dir() +
+                            " --set output.vtk_cycles=[0,1] --set output.vtk_dir=" + vtk_dir() + " 2>&1";
     std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
     std::array<char, 4096> buf;
     while (fgets(buf.data(), int(buf.size()), pipe.get())) r.stdout_text += buf.data();
@@ -149,7 +161,7 @@ TEST(QuickCyclic, LiquefiesAndTheCountsMatchTheSeries) {
 // of its target; there is one peak and one trough per cycle run.
 TEST(QuickCyclic, DeliveredLoadFollowsTheTarget) {
   const auto& res = quick_run().result;
-  const double sigma_d = 25e3;
+  const double sigma_d = quick_spec().loading.amplitude;
   int peaks = 0, troughs = 0;
   for (const auto& row : res.extrema) {
     EXPECT_LT(std::abs(row.q - row.q_target), 0.02 * sigma_d) << "cycle " << row.cycle;
@@ -158,6 +170,22 @@ TEST(QuickCyclic, DeliveredLoadFollowsTheTarget) {
   }
   EXPECT_EQ(peaks, int(std::floor(res.cycles_run - 0.25)) + 1);
   EXPECT_LT(res.q_error_max, 0.02);
+}
+
+// VTK snapshots at the requested cycles: particles (with radius) and contacts (with force),
+// each series listed in a .pvd that ParaView opens without plugins.
+TEST(QuickCyclic, WritesVtkSnapshotsAndSeries) {
+  const auto& r = quick_run();
+  const std::string pvd = read_all(vtk_dir() + "/particles.pvd");
+  EXPECT_NE(pvd.find("<VTKFile type=\"Collection\""), std::string::npos);
+  EXPECT_NE(pvd.find("particles_1.vtp"), std::string::npos);
+  const std::string particles = read_all(vtk_dir() + "/particles_0.vtp");
+  EXPECT_NE(particles.find("NumberOfPoints=\"" + std::to_string(r.result.particles) + "\""), std::string::npos);
+  EXPECT_NE(particles.find("Name=\"radius\""), std::string::npos);
+  const std::string contacts = read_all(vtk_dir() + "/contacts_1.vtp");
+  EXPECT_NE(contacts.find("Name=\"normal_force\""), std::string::npos);
+  EXPECT_EQ(contacts.find("NumberOfLines=\"0\""), std::string::npos);  // a contact network
+  EXPECT_NE(read_all(vtk_dir() + "/contacts.pvd").find("contacts_1.vtp"), std::string::npos);
 }
 
 // Acceptance 12: the resolution and cost of the quick config, for the closing note.

@@ -38,6 +38,11 @@ TEST(LoadingRate, HalvingTheRateMovesTheMedianLessThanItsConfidenceInterval) {
               fast.lo, fast.hi, slow.median, slow.lo, slow.hi);
   const double ci = std::min(fast.hi - fast.lo, slow.hi - slow.lo);
   EXPECT_LT(std::abs(slow.median - fast.median), ci);
+  // And each median lies inside the other rate's interval.
+  EXPECT_GE(slow.median, fast.lo);
+  EXPECT_LE(slow.median, fast.hi);
+  EXPECT_GE(fast.median, slow.lo);
+  EXPECT_LE(fast.median, slow.hi);
 }
 
 }  // namespace

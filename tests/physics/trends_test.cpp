@@ -15,7 +15,7 @@
 namespace liq::test {
 namespace {
 
-constexpr long kCycleLimit = 30;
+constexpr long kCycleLimit = 20;
 
 double cycles_to_liquefaction(long seed, const std::string& waveform, double amplitude) {
   std::vector<std::string> o = {"specimen.seed=" + std::to_string(seed),
