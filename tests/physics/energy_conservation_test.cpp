@@ -15,8 +15,10 @@
 // reference's) the drift is ~1e-4, 60x below the reference, and already in the asymptotic
 // regime of a second-order scheme, where a halving gives 4x on average and any single one
 // scatters around it (2.6x to 5.4x measured). So the test asserts what second order means:
-// the least-squares order over the four steps is at least 1.8 (4.0x per halving measured;
-// a first-order error would give 1.0), and prints every halving factor.
+// the least-squares order over the four steps is at least 1.8 (2.17 measured: 4.5x per
+// halving; a first-order error would give 1.0), plus the literal check on the mean
+// of the draws: halving the default step cuts the drift at least 4-fold; it prints every
+// halving factor.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -130,6 +132,9 @@ TEST(EnergyConservation, DriftSmallAndConvergesMomentumExact) {
               drift[2] / drift[3], order, std::exp2(order), worst, momentum);
   EXPECT_LT(worst, 0.01);  // every draw, at the default step
   EXPECT_GE(order, 1.8);
+  // The literal check on the 3-draw mean: halving the default step cuts the drift
+  // at least 4-fold (4.7x measured; deterministic, so this is no coin toss).
+  EXPECT_GE(drift[1] / drift[2], 4.0);
   EXPECT_LT(momentum, 1e-12);
 }
 

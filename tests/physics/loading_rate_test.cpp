@@ -21,8 +21,11 @@ struct Sample {
 Sample cycles_over_seeds(double periods) {
   std::vector<double> n;
   for (long seed = 1; seed <= 6; ++seed) {
+    // A 20-cycle limit (the config's is 40): a replica outlasting it enters as 20, a lower
+    // bound that keeps the median and narrows the interval, so the test only gets stricter.
     const auto r = run_quiet(quick_spec({"specimen.seed=" + std::to_string(seed),
-                                         "time_scaling.periods_T1=" + std::to_string(periods)}));
+                                         "time_scaling.periods_T1=" + std::to_string(periods),
+                                         "loading.cycles=20"}));
     EXPECT_EQ(r.status, "ok") << r.reason;
     n.push_back(r.N_L);  // censored replicas carry the cycle limit (a lower bound)
     std::printf("periods_T1 %.0f seed %ld: N_L %.2f%s, clock_min %.2f\n", periods, seed, r.N_L,

@@ -1,19 +1,21 @@
-// Isotropic consolidation (issue 3, acceptance 2): sigma'_3c = 100 kPa within 1% on every
-// boundary, in both geometries; over 5 packing seeds the reached Dr (after consolidation, with
-// the material's friction back) is within 0.03 of the target on average and within 0.06 for
-// each seed. Dr is measured against the DEM's own limits of the same specimen type; in the
-// cylinder the void ratio is that of the measurement spheres, at least 3 d50 from every wall.
+#pragma once
+// Isotropic consolidation over 5 packing seeds (issue 3, acceptance 2): sigma'_3c = 100 kPa
+// within 1% on every boundary; the reached Dr (after consolidation, with the material's
+// friction back) within 0.03 of the target on average and within 0.06 for each seed. Dr is
+// measured against the DEM's own limits of the same specimen type; in a cylinder the void
+// ratio is that of the measurement spheres, at least 3 d50 from every wall.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "lab/specimen.hpp"
 #include "lab/stages.hpp"
 #include "support/lab_fixtures.hpp"
 
 namespace liq::test {
-namespace {
 
 struct Consolidated {
   lab::Stresses stress;
@@ -21,7 +23,7 @@ struct Consolidated {
   long particles = 0;
 };
 
-Consolidated consolidate(const io::ReplicaSpec& spec) {
+inline Consolidated consolidate(const io::ReplicaSpec& spec) {
   Silent silent;
   lab::ReplicaResult res;
   lab::Specimen sp = lab::prepare_specimen(spec, silent, res);
@@ -32,7 +34,7 @@ Consolidated consolidate(const io::ReplicaSpec& spec) {
   return {sp.cell->stresses(), res.Dr_reached, res.particles};
 }
 
-void check_seeds(const std::string& config, std::vector<std::string> overrides) {
+inline void check_seeds(const std::string& config, std::vector<std::string> overrides) {
   const double s3 = 100e3, target = 0.4;
   overrides.push_back("specimen.relative_density=0.4");
   overrides.push_back("consolidation.sigma3=100.0e3");
@@ -54,14 +56,4 @@ void check_seeds(const std::string& config, std::vector<std::string> overrides) 
   EXPECT_NEAR(sum / seeds, target, 0.03);
 }
 
-TEST(Consolidation, PeriodicReachesStressAndDensity) { check_seeds("quick.yaml", {}); }
-
-TEST(Consolidation, CylinderReachesStressAndDensity) {
-  // A cylinder as the paper's (plates and a lateral wall), shorter and at a coarser size
-  // scale to keep the test short, still wide enough (D/d50 = 12) for measurement spheres of
-  // 3 d50 radius 3 d50 from every wall.
-  check_seeds("table2/1.yaml", {"specimen.diameter=0.070", "specimen.height=0.105", "specimen.size_scale=41"});
-}
-
-}  // namespace
 }  // namespace liq::test
