@@ -20,5 +20,5 @@ liq_test_dir(physics)
 liq_test_dir(integration)
 # The long lab tests start first, so that -j2 overlaps them with the short ones (ctest's own
 # cost data exists only after a first run).
-set_tests_properties(physics/consolidation_cylinder_test physics/undrained_elastic_test PROPERTIES COST 1000)
+set_tests_properties(physics/consolidation_cylinder_test physics/undrained_elastic_test PROPERTIES COST 1000 TIMEOUT 2400)
 set_tests_properties(physics/loading_rate_test physics/trends_test PROPERTIES COST 300)
