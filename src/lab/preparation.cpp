@@ -1,5 +1,6 @@
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "lab/density_limits.hpp"
 #include "lab/specimen.hpp"
@@ -15,9 +16,10 @@ void log_line(const std::string& s) {
 
 // The table e(mu_prep) is one reference packing's; another seed's packing at the same friction
 // comes out a few hundredths looser or denser (a Dr error of up to ~0.2 at 600 particles). So
-// the friction is corrected: each attempt aims at the table's void ratio shifted by the last
-// attempt's error, from the same initial packing, until Dr is within kDrTolerance (at most
-// kAttempts preparations; the closest is kept).
+// the friction is corrected, each attempt from the same initial packing: once two attempts
+// bracket the target, by interpolating between the closest bracketing pair (this seed's own
+// e(mu)); before that, by aiming at the table's void ratio shifted by the last error. Stops
+// when Dr is within kDrTolerance or after kAttempts preparations; the closest is kept.
 constexpr double kDrTolerance = 0.015;
 constexpr int kAttempts = 5;
 
@@ -25,21 +27,34 @@ Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec
                                double s3, const DensityLimits& limits, double e_target,
                                Progress& progress) {
   const double tolerance = kDrTolerance * (limits.e_max - limits.e_min);
-  double aim = e_target, last_mu = -1;
+  struct Attempt {
+    double mu, error;
+  };
+  std::vector<Attempt> tried;
+  double aim = e_target;
   long steps = 0;
   Specimen best;
   for (int k = 0; k < kAttempts; ++k) {
-    const double mu = limits.mu_for_void_ratio(aim);
-    if (mu == last_mu) break;  // clamped at a table end: this seed cannot get closer
+    double mu = limits.mu_for_void_ratio(aim);
+    // The closest attempts on either side of the target (e rises with mu), if any.
+    const Attempt* below = nullptr;
+    const Attempt* above = nullptr;
+    for (const auto& a : tried) {
+      if (a.error < 0 && (!below || a.error > below->error)) below = &a;
+      if (a.error > 0 && (!above || a.error < above->error)) above = &a;
+    }
+    if (below && above)
+      mu = below->mu + (above->mu - below->mu) * (-below->error) / (above->error - below->error);
+    if (!tried.empty() && mu == tried.back().mu) break;  // clamped at a table end
     Specimen s = prepare_by_friction(m, sp, n, s3, mu, std::uint64_t(sp.seed), ServoSettings{});
     steps += s.steps;
     const double error = s.void_ratio - e_target;
     progress.info("preparation attempt " + std::to_string(k + 1) + ": mu_prep " + std::to_string(mu) +
                   ", Dr " + std::to_string(limits.relative_density(s.void_ratio)));
+    tried.push_back({mu, error});
     if (!best.cell || std::abs(error) < std::abs(best.void_ratio - e_target)) best = std::move(s);
     if (std::abs(error) <= tolerance) break;
     aim -= error;
-    last_mu = mu;
   }
   best.steps = steps;
   return best;
