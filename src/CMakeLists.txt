@@ -8,9 +8,10 @@ add_library(liq_dem OBJECT ${LIQ_DEM_SOURCES})
 target_include_directories(liq_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(liq_dem PUBLIC Eigen3::Eigen)
 
-add_library(liq_stats INTERFACE)
-target_include_directories(liq_stats INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(liq_stats INTERFACE GSL::gsl)
+file(GLOB LIQ_STATS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stats/*.cpp)
+add_library(liq_stats STATIC ${LIQ_STATS_SOURCES})
+target_include_directories(liq_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(liq_stats PUBLIC GSL::gsl)
 
 file(GLOB LIQ_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(liq_io STATIC ${LIQ_IO_SOURCES})

@@ -86,6 +86,15 @@ MaterialSpec read_material(ConfigReader& r) {
   return m;
 }
 
+bool material_is_file(const std::string& file) {
+  try {
+    const YAML::Node root = YAML::LoadFile(file);
+    return root.IsMap() && root["material"] && root["material"].IsScalar();
+  } catch (const YAML::Exception&) {
+    return false;  // the reader reports the syntax error with its line
+  }
+}
+
 std::string read_text(const std::string& file) {
   std::ifstream in(file);
   std::stringstream s;
@@ -102,14 +111,31 @@ MaterialSpec read_material_spec(const std::string& file) {
 }
 
 ReplicaSpec read_replica_spec(const std::string& file, const std::vector<std::string>& overrides) {
-  ConfigReader r = ConfigReader::load(file, overrides);
+  // `material.<key>=v` overrides go to the material file when the config names one (a study
+  // varies friction, stiffness or damping of a shared material file that way).
+  std::vector<std::string> own = overrides, material_overrides;
+  if (material_is_file(file)) {
+    own.clear();
+    for (const std::string& o : overrides)
+      if (o.rfind("material.", 0) == 0)
+        material_overrides.push_back(o.substr(9));
+      else
+        own.push_back(o);
+  }
+  ConfigReader r = ConfigReader::load(file, own);
   ReplicaSpec s;
   s.file = file;
 
   if (r.has("material") && r.node()["material"].IsScalar()) {
     const std::string path = resolve_path(file, r.text("material"));
     if (!fs::exists(path)) throw ConfigError(r.where("material") + " file not found: " + path);
-    s.material = read_material_spec(path);
+    ConfigReader m = ConfigReader::load(path, material_overrides);
+    s.material = read_material(m);
+    m.finish();
+    // The resolved parameters hold the material itself, not only its file name: a replica's
+    // identity (the ensemble's id) must change when the material does.
+    r.resolved()["material_file"] = path;
+    r.resolved()["material"] = m.resolved();
   } else {
     ConfigReader m = r.section("material", true);
     s.material = read_material(m);

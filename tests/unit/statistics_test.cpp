@@ -1,0 +1,164 @@
+// src/stats against published or hand-computed values (issue 4, acceptance 1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stats/bootstrap.hpp"
+#include "stats/censored_normal.hpp"
+#include "stats/intervals.hpp"
+#include "stats/kaplan_meier.hpp"
+#include "stats/random.hpp"
+#include "stats/resistance_curve.hpp"
+#include "stats/two_stage.hpp"
+
+namespace liq::stats {
+namespace {
+
+TEST(TInterval, HandComputed) {
+  // x = 1..5: mean 3, s = sqrt(2.5), t(0.975, 4) = 2.776445 (tables): 3 -+ 1.96324.
+  const Interval r = t_interval({1, 2, 3, 4, 5});
+  EXPECT_DOUBLE_EQ(r.estimate, 3.0);
+  EXPECT_NEAR(r.lo, 3 - 2.776445 * std::sqrt(2.5 / 5), 1e-6);
+  EXPECT_NEAR(r.hi, 3 + 2.776445 * std::sqrt(2.5 / 5), 1e-6);
+  EXPECT_NEAR(t_quantile(0.95, 5), 2.570582, 1e-6);
+}
+
+TEST(WilsonInterval, NewcombeExamples) {
+  // Newcombe (1998), Stat. Med. 17:857, Table I, method 3 (score), to his four decimals.
+  struct Case { long x, n; double lo, hi; };
+  for (const Case c : {Case{81, 263, 0.2553, 0.3662}, Case{15, 148, 0.0624, 0.1605},
+                       Case{0, 20, 0.0, 0.1611}, Case{1, 29, 0.0061, 0.1718}}) {
+    const Interval r = wilson_interval(c.x, c.n);
+    EXPECT_NEAR(r.lo, c.lo, 5e-5) << c.x << "/" << c.n;
+    EXPECT_NEAR(r.hi, c.hi, 5e-5) << c.x << "/" << c.n;
+  }
+}
+
+TEST(Bootstrap, CoverageOnLogNormalSamples) {
+  // 2000 samples of n = 50 from a log-normal; the percentile interval on the mean of ln N
+  // should cover the true mu about 95% of the time (percentile intervals run slightly narrow
+  // at n = 50: ~0.94). With 2000 draws the binomial sd of the coverage is 0.005, so the
+  // acceptance band [0.92, 0.97] is 4 to 6 sd wide of 0.945.
+  Random rng(20261212);
+  const double mu = 1.5, sigma = 0.8;
+  int covered = 0;
+  const int draws = 2000;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<double> lnN(50);
+    for (double& v : lnN) v = rng.normal(mu, sigma);  // ln N of a log-normal N
+    const Interval r = bootstrap_mean_interval(lnN, 1000 + d);
+    covered += (r.lo <= mu && mu <= r.hi) ? 1 : 0;
+  }
+  const double coverage = double(covered) / draws;
+  RecordProperty("coverage", std::to_string(coverage));
+  EXPECT_GE(coverage, 0.92);
+  EXPECT_LE(coverage, 0.97);
+}
+
+TEST(KaplanMeier, FreireichSixMP) {
+  // Remission times (weeks) of the 6-MP arm, Freireich et al. (1963), as tabulated in Klein &
+  // Moeschberger and Kleinbaum; + = censored. Published: S = 0.857, 0.807, 0.753, 0.690,
+  // 0.627, 0.538, 0.448 at 6, 7, 10, 13, 16, 22, 23; Greenwood se(S(6)) = 0.076,
+  // se(S(23)) = 0.135; median 23 weeks, 95% CI [16, not reached] (R survfit, log band).
+  const std::vector<double> t = {6, 6, 6, 6, 7, 9, 10, 10, 11, 13, 16, 17, 19, 20, 22, 23, 25, 32, 32, 34, 35};
+  const std::vector<bool> e = {1, 1, 1, 0, 1, 0, 1, 0, 0, 1, 1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 0};
+  const KaplanMeier km = kaplan_meier(t, e);
+  const std::vector<double> S = {0.857, 0.807, 0.753, 0.690, 0.627, 0.538, 0.448};
+  ASSERT_EQ(km.steps.size(), S.size());
+  for (std::size_t k = 0; k < S.size(); ++k) EXPECT_NEAR(km.steps[k].survival, S[k], 5e-4);
+  EXPECT_NEAR(km.steps.front().se, 0.076, 5e-4);
+  EXPECT_NEAR(km.steps.back().se, 0.135, 5e-4);
+  EXPECT_EQ(km.steps.front().at_risk, 21);
+  EXPECT_DOUBLE_EQ(km.median, 23);
+  EXPECT_DOUBLE_EQ(km.median_lo, 16);
+  EXPECT_TRUE(std::isnan(km.median_hi));
+}
+
+// ln N ~ N(mu, sigma), right-censored at ln(limit).
+void draw_censored(Random& rng, int n, double mu, double sigma, double limit, std::vector<double>& y,
+                   std::vector<bool>& cens) {
+  for (int i = 0; i < n; ++i) {
+    const double v = rng.normal(mu, sigma);
+    cens.push_back(v > std::log(limit));
+    y.push_back(std::min(v, std::log(limit)));
+  }
+}
+
+TEST(CensoredLogNormal, RecoversKnownParameters) {
+  // 4000 replicas, mu = ln 12, sigma = 0.7, cycle limit 20 (27% censored).
+  Random rng(7);
+  std::vector<double> y;
+  std::vector<bool> c;
+  const double mu = std::log(12.0), sigma = 0.7;
+  draw_censored(rng, 4000, mu, sigma, 20, y, c);
+  const std::vector<std::vector<double>> x(y.size(), {1.0});
+  const CensoredFit f = fit_censored_normal(x, y, c);
+  ASSERT_TRUE(f.ok);
+  const double se_mu = std::sqrt(f.cov[0][0]), se_ls = std::sqrt(f.cov[1][1]);
+  // The information-matrix se must match the uncensored-theory order sigma/sqrt(n) (larger:
+  // censoring loses information), and the estimates lie within 3 se of the truth.
+  EXPECT_GT(se_mu, sigma / std::sqrt(4000.0));
+  EXPECT_LT(se_mu, 1.5 * sigma / std::sqrt(4000.0));
+  EXPECT_NEAR(f.beta[0], mu, 3 * se_mu);
+  EXPECT_NEAR(std::log(f.sigma), std::log(sigma), 3 * se_ls);
+  // Treating the limit as the liquefaction cycle is biased low by many standard errors:
+  // the reason censored replicas must be modelled, never entered as liquefied.
+  double naive = 0;
+  for (double v : y) naive += v;
+  naive /= double(y.size());
+  EXPECT_LT(naive, mu - 5 * se_mu);
+}
+
+TEST(CensoredLogNormal, NoFiniteEstimateWithoutTwoEvents) {
+  const std::vector<std::vector<double>> x(3, {1.0});
+  EXPECT_FALSE(fit_censored_normal(x, {1, 3, 3}, {false, true, true}).ok);
+  EXPECT_FALSE(fit_censored_normal(x, {3, 3, 3}, {true, true, true}).ok);
+}
+
+TEST(ResistanceCurve, RecoversKnownAAndB) {
+  // CSR = a N^-b with a = 0.40, b = 0.22, ln N scatter 0.35, four CSR levels, 60 replicas each,
+  // cycle limit 150 (the lowest level is mostly censored).
+  const double a = 0.40, b = 0.22;
+  Random rng(11);
+  std::vector<double> csr, N;
+  std::vector<bool> cens;
+  for (double s : {0.15, 0.18, 0.22, 0.27})
+    for (int k = 0; k < 60; ++k) {
+      const double lnN = (std::log(a) - std::log(s)) / b + rng.normal(0, 0.35);
+      csr.push_back(s);
+      cens.push_back(lnN > std::log(150.0));
+      N.push_back(std::exp(std::min(lnN, std::log(150.0))));
+    }
+  const ResistanceCurve c = fit_resistance_curve(csr, N, cens);
+  ASSERT_TRUE(c.ok);
+  EXPECT_EQ(c.levels, 4);
+  EXPECT_LT(c.b.lo, b);
+  EXPECT_GT(c.b.hi, b);
+  EXPECT_LT(c.a.lo, a);
+  EXPECT_GT(c.a.hi, a);
+  const double crr15 = a * std::pow(15.0, -b);
+  EXPECT_LT(c.crr15.lo, crr15);
+  EXPECT_GT(c.crr15.hi, crr15);
+  EXPECT_FALSE(c.crr15_extrapolated);
+  EXPECT_LT(c.b.hi - c.b.lo, 0.05);  // the data pin b down: not a vacuous interval
+  EXPECT_NEAR(c.sigma, 0.35, 0.05);
+}
+
+TEST(ResistanceCurve, FlagsExtrapolatedCrr15) {
+  // All N_L between 40 and 300: 15 lies outside, CRR15 is an extrapolation.
+  const std::vector<double> csr = {0.10, 0.10, 0.12, 0.12, 0.14, 0.14};
+  const std::vector<double> N = {300, 250, 110, 90, 45, 40};
+  const ResistanceCurve c = fit_resistance_curve(csr, N, std::vector<bool>(6, false));
+  ASSERT_TRUE(c.ok);
+  EXPECT_TRUE(c.crr15_extrapolated);
+}
+
+TEST(TwoStage, SteinCount) {
+  // s0 = 0.5, h = 0.2, n0 = 5: t(0.975, 4) = 2.776445 -> ceil((2.776445*0.5/0.2)^2) = 49.
+  EXPECT_EQ(stein_replicas(0.5, 5, 0.2, 100), 49);
+  EXPECT_EQ(stein_replicas(0.5, 5, 0.2, 20), 20);   // the cap
+  EXPECT_EQ(stein_replicas(0.05, 5, 0.2, 100), 5);  // never fewer than the pilots
+}
+
+}  // namespace
+}  // namespace liq::stats
