@@ -30,6 +30,7 @@ find_package(GSL REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/liq/version.hpp @ONLY)
 

@@ -19,13 +19,17 @@ target_link_libraries(liq_io PUBLIC liq_dem yaml-cpp hdf5::hdf5)
 
 file(GLOB LIQ_MEASURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/measure/*.cpp)
 add_library(liq_measure STATIC ${LIQ_MEASURE_SOURCES})
-target_link_libraries(liq_measure PUBLIC liq_dem)
+target_link_libraries(liq_measure PUBLIC liq_dem liq_stats)
 
 file(GLOB LIQ_LAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lab/*.cpp)
 add_library(liq_lab STATIC ${LIQ_LAB_SOURCES})
 target_link_libraries(liq_lab PUBLIC liq_measure liq_dem liq_io liq_stats)
 
+file(GLOB LIQ_ENSEMBLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ensemble/*.cpp)
+add_library(liq_ensemble STATIC ${LIQ_ENSEMBLE_SOURCES})
+target_link_libraries(liq_ensemble PUBLIC liq_lab liq_io liq_stats MPI::MPI_CXX Threads::Threads)
+
 file(GLOB LIQ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(liq ${LIQ_CLI_SOURCES})
-target_link_libraries(liq PRIVATE liq_lab liq_io liq_dem CLI11::CLI11)
+target_link_libraries(liq PRIVATE liq_ensemble liq_lab liq_io liq_dem CLI11::CLI11)
 set_target_properties(liq PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

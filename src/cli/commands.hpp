@@ -5,4 +5,6 @@
 namespace liq::cli {
 void add_bench_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_ensemble_command(CLI::App& app);
+void add_summarize_command(CLI::App& app);
 }

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   liq::cli::add_bench_command(app);
   liq::cli::add_run_command(app);
+  liq::cli::add_ensemble_command(app);
+  liq::cli::add_summarize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

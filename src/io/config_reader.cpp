@@ -216,6 +216,29 @@ std::vector<double> ConfigReader::numbers(const std::string& key, const Range& r
   return out;
 }
 
+std::vector<std::string> ConfigReader::scalars(const std::string& key) {
+  used_.insert(key);
+  const YAML::Node c = child(key);
+  if (!has(key)) missing(key, "is required (a list of values)");
+  if (!c.IsSequence()) fail(key, "must be a list of values, e.g. [a, b]");
+  if (c.size() == 0) fail(key, "is an empty list: give at least one value");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c[i].IsScalar()) fail(key, "item " + std::to_string(i + 1) + " must be a single value");
+    out.push_back(c[i].Scalar());
+  }
+  resolved_[key] = c;
+  return out;
+}
+
+std::vector<std::string> ConfigReader::keys() const {
+  std::vector<std::string> out;
+  const YAML::Node& n = node_;
+  if (n && n.IsMap())
+    for (auto it = n.begin(); it != n.end(); ++it) out.push_back(it->first.Scalar());
+  return out;
+}
+
 std::vector<std::pair<double, double>> ConfigReader::pairs(const std::string& key,
                                                             const Range& first,
                                                             const Range& second) {

@@ -53,6 +53,10 @@ class ConfigReader {
                      std::optional<std::string> fallback = std::nullopt);
   std::vector<double> numbers(const std::string& key, const Range& range,
                               std::optional<std::vector<double>> fallback = std::nullopt);
+  // A non-empty list of scalars, as written (a study factor's levels: numbers or words).
+  std::vector<std::string> scalars(const std::string& key);
+  // The keys of this map in file order (a study's factor names are its keys).
+  std::vector<std::string> keys() const;
   // A nested map (empty if absent and optional).
   ConfigReader section(const std::string& key, bool required = false);
   // A list of [a, b] pairs (for sieve tables).

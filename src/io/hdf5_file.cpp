@@ -1,5 +1,6 @@
 #include "io/hdf5_file.hpp"
 
+#include <algorithm>
 #include <mutex>
 
 namespace liq::io {
@@ -158,6 +159,57 @@ void H5Group::write_text(const std::string& name, const std::string& text) const
   H5Handle d(H5Dcreate2(id(), name.c_str(), t.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
              H5Dclose, path_ + "/" + name);
   check(H5Dwrite(d.id(), t.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.c_str()), path_ + "/" + name);
+}
+
+void H5Group::write_strings(const std::string& name, const std::vector<std::string>& values) const {
+  std::size_t width = 1;
+  for (const auto& v : values) width = std::max(width, v.size());
+  std::string packed(width * values.size(), '\0');
+  for (std::size_t k = 0; k < values.size(); ++k) packed.replace(k * width, values[k].size(), values[k]);
+  H5Handle t = string_type(width);
+  check(H5Tset_strpad(t.id(), H5T_STR_NULLPAD), "string padding");
+  H5Handle space = vector_space(values.size());
+  H5Handle d(H5Dcreate2(id(), name.c_str(), t.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose, path_ + "/" + name);
+  if (!values.empty())
+    check(H5Dwrite(d.id(), t.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()), path_ + "/" + name);
+}
+
+std::vector<std::string> H5Group::read_strings(const std::string& name) const {
+  H5Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose, path_ + "/" + name);
+  H5Handle ft(H5Dget_type(d.id()), H5Tclose, path_ + "/" + name);
+  H5Handle space(H5Dget_space(d.id()), H5Sclose, path_ + "/" + name);
+  const std::size_t width = H5Tget_size(ft.id());
+  const auto n = std::size_t(std::max<hssize_t>(H5Sget_simple_extent_npoints(space.id()), 0));
+  H5Handle mt = string_type(width);
+  check(H5Tset_strpad(mt.id(), H5T_STR_NULLPAD), "string padding");
+  std::string packed(width * n, '\0');
+  if (n) check(H5Dread(d.id(), mt.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()), path_ + "/" + name);
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::string v = packed.substr(k * width, width);
+    if (const auto end = v.find('\0'); end != std::string::npos) v.resize(end);
+    out.push_back(v);
+  }
+  return out;
+}
+
+void H5Group::write_matrix(const std::string& name, std::size_t rows, std::size_t cols,
+                           const std::vector<double>& values, const std::string& unit) const {
+  if (values.size() != rows * cols) throw H5Error(path_ + "/" + name + ": matrix size mismatch");
+  const hsize_t dims[2] = {hsize_t(rows), hsize_t(cols)};
+  H5Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose, "dataspace");
+  H5Handle d(H5Dcreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose, path_ + "/" + name);
+  if (!values.empty())
+    check(H5Dwrite(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), path_ + "/" + name);
+  H5Handle t = string_type(unit.size());
+  write_attr(d.id(), path_ + "/" + name, "unit", t.id(), unit.c_str());
+}
+
+void H5Group::copy_from(const H5Group& source, const std::string& name, const std::string& new_name) const {
+  check(H5Ocopy(source.id(), name.c_str(), id(), new_name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        "copy " + source.path() + "/" + name + " to " + path_ + "/" + new_name);
 }
 
 std::vector<double> H5Group::read_doubles(const std::string& name) const {

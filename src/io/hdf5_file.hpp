@@ -48,6 +48,14 @@ class H5Group {
   void write(const std::string& name, const std::vector<double>& values, const std::string& unit) const;
   void write(const std::string& name, const std::vector<long>& values) const;
   void write_text(const std::string& name, const std::string& text) const;
+  // A column of text (fixed-length strings): a table's names, ids, methods.
+  void write_strings(const std::string& name, const std::vector<std::string>& values) const;
+  std::vector<std::string> read_strings(const std::string& name) const;
+  // A rows x cols table of doubles, row-major, with its unit.
+  void write_matrix(const std::string& name, std::size_t rows, std::size_t cols,
+                    const std::vector<double>& values, const std::string& unit) const;
+  // Copies `name` of `source` (a group or dataset, everything below it) to `new_name` here.
+  void copy_from(const H5Group& source, const std::string& name, const std::string& new_name) const;
   std::vector<double> read_doubles(const std::string& name) const;
   std::vector<long> read_longs(const std::string& name) const;
   std::string read_text(const std::string& name) const;

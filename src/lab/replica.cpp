@@ -8,6 +8,7 @@
 #include "io/config_reader.hpp"
 #include "lab/specimen.hpp"
 #include "lab/stages.hpp"
+#include "measure/packing_digest.hpp"
 
 namespace liq::lab {
 namespace {
@@ -25,6 +26,7 @@ void run(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
   Specimen specimen = prepare_specimen(spec, progress, res);
   TriaxialCell& cell = *specimen.cell;
   auto& sys = cell.system();
+  res.packing_digest = measure::packing_digest(sys.particles());
   sys.set_local_damping(m.local_damping);
   sys.set_timestep({0.0, spec.timestep.safety});
   if (spec.timestep.dt > 0) {

@@ -35,6 +35,7 @@ struct ReplicaResult {
   double d50 = 0;  // m
   double e_min_dem = 0, e_max_dem = 0, e_min_lab = 0, e_max_lab = 0;
   double Dr_target = 0, Dr_reached = 0, e_reached = 0, mu_prep = 0;
+  std::string packing_digest;  // of the prepared packing, before consolidation
   double sigma3c = 0;    // Pa, lateral effective stress at the start of loading (ru's base)
   double du_static = 0;  // Pa, pore pressure of an undrained static deviator
   std::vector<StageCheck> stages;

@@ -106,6 +106,7 @@ void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, co
     r.attr("liquefied", long(res.liquefied));
     r.attr("censored", long(res.censored));
     r.attr("particles", res.particles);
+    r.attr("packing_digest", res.packing_digest);
     for (const ResultField& f : result_fields()) {
       r.attr(f.name, res.*f.member);
     }
@@ -144,6 +145,7 @@ ReplicaResult read_replica_file(const std::string& path) {
   res.liquefied = r.attr_long("liquefied") != 0;
   res.censored = r.attr_long("censored") != 0;
   res.particles = r.attr_long("particles");
+  if (r.has_attr("packing_digest")) res.packing_digest = r.attr_text("packing_digest");
   for (const ResultField& f : result_fields())
     if (r.has_attr(f.name)) res.*f.member = r.attr_double(f.name);
   const io::H5Group st = root.open_group("stages");

@@ -1,0 +1,107 @@
+// `mpirun -np K liq ensemble STUDY.yaml -o study.h5 [--resume]`: a whole study (issue 4).
+// Every rank reads the study and builds the same plan; rank 0 schedules, every rank computes;
+// rank 0 assembles the study file from the replica store and prints its summary table.
+#include <mpi.h>
+
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "cli/summary_table.hpp"
+#include "ensemble/plan.hpp"
+#include "ensemble/replica_store.hpp"
+#include "ensemble/scheduler.hpp"
+#include "ensemble/study_file.hpp"
+#include "ensemble/summary.hpp"
+#include "io/study_spec.hpp"
+
+namespace liq::cli {
+namespace {
+
+struct EnsembleOptions {
+  std::string study;
+  std::string output = "study.h5";
+  bool resume = false, quiet = false;
+};
+
+int run(const EnsembleOptions& o, int rank, int size) {
+  ensemble::StudyPlan plan;
+  try {
+    plan = ensemble::make_plan(io::read_study_spec(o.study));
+  } catch (const std::exception& e) {
+    if (rank == 0) std::fprintf(stderr, "liq ensemble: %s\n", e.what());
+    return 2;
+  }
+  const std::string dir = ensemble::store_dir_for(o.output);
+  long refuse = 0;
+  if (rank == 0) {
+    const ensemble::ReplicaStore probe(dir);
+    const long have = long(probe.finished().size());
+    if (have > 0 && !o.resume) {
+      std::fprintf(stderr,
+                   "liq ensemble: %s holds %ld finished replicas of an earlier run; pass --resume to keep "
+                   "them (finished ids are never rerun) or remove the directory to start over\n",
+                   dir.c_str(), have);
+      refuse = 1;
+    }
+  }
+  MPI_Bcast(&refuse, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  if (refuse) return 2;
+  const ensemble::ReplicaStore store(dir);
+  const ensemble::EnsembleReport report = ensemble::run_ensemble(plan, store, MPI_COMM_WORLD, o.quiet);
+  if (rank != 0) return 0;
+  try {
+    const auto in_use = ensemble::replicas_in_use(plan, store);
+    std::vector<std::vector<lab::ReplicaResult>> results(in_use.size());
+    std::vector<std::vector<std::string>> ids(in_use.size());
+    for (std::size_t c = 0; c < in_use.size(); ++c)
+      for (long t : in_use[c]) {
+        const std::string& id = plan.tasks[t].id;
+        lab::ReplicaResult r;
+        if (store.has(id)) {
+          r = store.get(id);
+        } else {
+          r.status = "failed";
+          r.reason = "result could not be stored";
+        }
+        results[c].push_back(std::move(r));
+        ids[c].push_back(id);
+      }
+    const ensemble::StudySummary summary = ensemble::summarize(plan, results, ids);
+    ensemble::write_study_file(o.output, plan, store, in_use, summary, report, size);
+    std::fprintf(stderr,
+                 "wrote %s: %ld replicas in use (%ld distinct: %ld reused, %ld computed now, %ld failed), "
+                 "%.1f s on %d ranks\n",
+                 o.output.c_str(), report.needed, report.distinct, report.reused, report.computed, report.failed,
+                 report.wall_seconds, size);
+    std::fputs(summary_table(o.output, false).c_str(), stdout);
+    std::fflush(stdout);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "liq ensemble: cannot write %s: %s\n", o.output.c_str(), e.what());
+    return 4;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_ensemble_command(CLI::App& app) {
+  auto o = std::make_shared<EnsembleOptions>();
+  auto* cmd = app.add_subcommand("ensemble", "run a study (many replicas) under MPI and summarize it");
+  cmd->add_option("study", o->study, "study definition (YAML, ensembles/)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "study HDF5 file; replicas go to <output>.replicas/");
+  cmd->add_flag("--resume", o->resume, "keep the finished replicas in the store and run the rest");
+  cmd->add_flag("-q,--quiet", o->quiet, "no progress lines");
+  cmd->callback([o] {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    int rank = 0, size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    int rc = provided < MPI_THREAD_FUNNELED ? 5 : run(*o, rank, size);
+    if (rc == 5 && rank == 0) std::fprintf(stderr, "liq ensemble: this MPI cannot host a worker thread\n");
+    MPI_Finalize();
+    if (rc) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace liq::cli

@@ -1,0 +1,102 @@
+#include "cli/summary_table.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "io/hdf5_file.hpp"
+
+namespace liq::cli {
+namespace {
+
+std::string g(double x, const char* f = "%.3g") {
+  if (!std::isfinite(x)) return std::isinf(x) ? (x > 0 ? "inf" : "-inf") : "-";
+  char b[48];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+std::string interval(double v, double lo, double hi, const char* f = "%.3g") {
+  if (!std::isfinite(v) && !std::isfinite(lo)) return "-";
+  return g(v, f) + " [" + g(lo, f) + ", " + g(hi, f) + "]";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+std::string summary_table(const std::string& path, bool csv) {
+  const io::H5File file = io::H5File::open_read(path);
+  const io::H5Group root = file.root();
+  const io::H5Group cond = root.open_group("conditions");
+  const io::H5Group values = cond.open_group("values");
+  const io::H5Group s = root.open_group("summary").open_group("conditions");
+  const auto n = s.read_longs("n"), liq = s.read_longs("liquefied"), cens = s.read_longs("censored"),
+             failed = s.read_longs("failed"), limit = s.read_longs("cycle_limit");
+  const auto method = s.read_strings("method");
+  auto col = [&](const std::string& name) { return s.read_doubles(name); };
+  const auto NL = col("N_L"), NLlo = col("N_L_lo"), NLhi = col("N_L_hi");
+  const auto ru = col("ru_peak");
+  const auto crr = col("CRR15"), crrlo = col("CRR15_lo"), crrhi = col("CRR15_hi");
+  const auto b = col("b"), blo = col("b_lo"), bhi = col("b_hi");
+  const auto curve = s.read_longs("curve");
+  std::vector<long> extrapolated;
+  const io::H5Group curves = root.open_group("summary").open_group("curves");
+  if (curves.has("CRR15_extrapolated")) extrapolated = curves.read_longs("CRR15_extrapolated");
+
+  std::vector<std::string> keys = values.children();
+  std::vector<std::vector<std::string>> vals;
+  for (const auto& k : keys) vals.push_back(values.read_strings(k));
+
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"condition"});
+  for (const auto& k : keys) rows[0].push_back(k);
+  for (const char* h : {"n", "liquefied", "censored", "failed", "N_L [95% CI]", "estimate", "ru_peak",
+                        "CRR15 [95% CI]", "b [95% CI]"})
+    rows[0].push_back(h);
+  for (std::size_t c = 0; c < n.size(); ++c) {
+    std::vector<std::string> r = {std::to_string(c + 1)};
+    for (const auto& v : vals) r.push_back(v[c]);
+    r.push_back(std::to_string(n[c]));
+    r.push_back(std::to_string(liq[c]));
+    r.push_back(std::to_string(cens[c]));
+    r.push_back(std::to_string(failed[c]));
+    if (method[c] == "above_limit")
+      r.push_back("> " + std::to_string(limit[c]));
+    else
+      r.push_back(interval(NL[c], NLlo[c], NLhi[c]));
+    r.push_back(method[c]);
+    r.push_back(g(ru[c]));
+    std::string cr = interval(crr[c], crrlo[c], crrhi[c]);
+    if (curve[c] >= 0 && curve[c] < long(extrapolated.size()) && extrapolated[curve[c]]) cr += " (extrapolated)";
+    r.push_back(cr);
+    r.push_back(interval(b[c], blo[c], bhi[c]));
+    rows.push_back(r);
+  }
+  std::ostringstream out;
+  if (csv) {
+    for (const auto& r : rows)
+      for (std::size_t j = 0; j < r.size(); ++j) out << csv_field(r[j]) << (j + 1 < r.size() ? "," : "\n");
+    return out.str();
+  }
+  std::vector<std::size_t> w(rows[0].size(), 0);
+  for (const auto& r : rows)
+    for (std::size_t j = 0; j < r.size(); ++j) w[j] = std::max(w[j], r[j].size());
+  out << root.attr_text("name") << ": " << n.size() << " conditions (N_L: cycles to liquefaction; "
+      << "t = geometric mean, censored_mle = censored log-normal, kaplan_meier = median)\n";
+  for (const auto& r : rows) {
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      out << r[j] << std::string(w[j] - r[j].size(), ' ') << (j + 1 < r.size() ? "  " : "");
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace liq::cli

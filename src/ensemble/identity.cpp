@@ -1,0 +1,52 @@
+#include "ensemble/identity.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+
+#include "liq/version.hpp"
+#include "stats/hash.hpp"
+
+namespace liq::ensemble {
+namespace {
+std::string num(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+}  // namespace
+
+std::string generation_inputs(const io::ReplicaSpec& spec) {
+  const auto& s = spec.specimen;
+  const auto& g = spec.material.grading;
+  std::string t = "geometry=" + s.geometry;
+  if (s.geometry == "periodic")
+    t += " particles=" + std::to_string(s.particles);
+  else
+    t += " diameter=" + num(s.diameter) + " height=" + num(s.height);
+  t += " size_scale=" + num(s.size_scale) + " preparation=" + s.preparation + " grading=";
+  if (!g.sieve.empty())
+    for (const auto& [d, p] : g.sieve) t += "[" + num(d) + "," + num(p) + "]";
+  else
+    t += "d10=" + num(g.d10) + ",cu=" + num(g.cu) + ",cc=" + num(g.cc);
+  return t;
+}
+
+std::uint64_t packing_seed(long study_seed, long packing, const std::string& inputs) {
+  return stats::hash64("study " + std::to_string(study_seed) + " packing " + std::to_string(packing) + " " + inputs) >> 2;
+}
+
+std::string replica_id(const io::ReplicaSpec& spec) {
+  YAML::Node resolved = YAML::Load(spec.resolved_yaml);
+  if (spec.loading.waveform != "csv" && resolved["loading"] && resolved["loading"]["frequency"])
+    resolved["loading"].remove("frequency");
+  resolved.remove("cache_dir");  // where results are cached does not change them
+  YAML::Emitter out;
+  out << resolved;
+  char b[24];
+  std::snprintf(b, sizeof b, "%016llx",
+                static_cast<unsigned long long>(stats::hash64(std::string("liq ") + kVersion + "\n" + out.c_str())));
+  return b;
+}
+
+}  // namespace liq::ensemble

@@ -1,0 +1,27 @@
+#pragma once
+// Seeds and ids (DESIGN.md section 5). A packing's seed depends only on the study seed, the
+// packing index and the inputs that draw the particle cloud, so every condition of a study
+// (loading, density target, micro-parameters) starts from the same packings: common random
+// numbers. A replica's id hashes every resolved input that changes its numbers, plus the code
+// version: equal ids are the same computation, run once.
+#include <cstdint>
+#include <string>
+
+#include "io/replica_spec.hpp"
+
+namespace liq::ensemble {
+
+// The specimen-generation inputs as canonical text: geometry, size, grading, size scale,
+// preparation method (not the density target and not the contact parameters: those act on the
+// same cloud of particles).
+std::string generation_inputs(const io::ReplicaSpec& spec);
+
+// In [0, 2^62), the range of specimen.seed.
+std::uint64_t packing_seed(long study_seed, long packing, const std::string& generation_inputs);
+
+// 16 hex digits. The physical loading frequency is left out for sine waves: the simulated
+// loading period is set by the specimen (time scaling, DESIGN.md section 4) and no law or
+// effect in a replica carries a physical time, so two frequencies give the same numbers.
+std::string replica_id(const io::ReplicaSpec& spec);
+
+}  // namespace liq::ensemble

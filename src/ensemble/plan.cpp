@@ -1,0 +1,127 @@
+#include "ensemble/plan.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "ensemble/identity.hpp"
+#include "ensemble/sampling.hpp"
+#include "io/config_reader.hpp"
+#include "io/replica_spec.hpp"
+#include "lab/grading.hpp"
+#include "stats/hash.hpp"
+
+namespace liq::ensemble {
+namespace {
+
+std::string num(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
+io::ReplicaSpec resolve(const io::StudySpec& s, const std::vector<std::string>& overrides,
+                        const std::string& where, const std::string& what) {
+  try {
+    return io::read_replica_spec(s.base, overrides);
+  } catch (const io::ConfigError& e) {
+    throw io::ConfigError(where + (what.empty() ? "" : " " + what) + ": " + e.what());
+  }
+}
+
+// Relative cost for longest-first scheduling: particles x expected cycles. The cycle guess
+// is a deliberately rough resistance prior, N ~ (0.25/CSR)^4 capped by the limit; pilots'
+// measured times replace it once a condition has any.
+double expected_cost(const io::ReplicaSpec& r) {
+  double particles = double(r.specimen.particles);
+  if (r.specimen.geometry == "cylinder") {
+    const double d50 = lab::GradingCurve(r.material.grading, r.specimen.size_scale).d50();
+    particles = 0.6 * (M_PI / 4 * r.specimen.diameter * r.specimen.diameter * r.specimen.height) /
+                (M_PI / 6 * d50 * d50 * d50);
+  }
+  double cycles = 1;
+  if (r.loading.test == "cyclic") {
+    const double csr = std::max(r.loading.amplitude / (2 * r.consolidation.sigma3), 1e-3);
+    cycles = std::min(double(r.loading.cycles), std::pow(0.25 / csr, 4) + 1);
+  }
+  return particles * std::pow(particles, 1.0 / 3.0) * cycles;  // steps/cycle grow with size
+}
+
+}  // namespace
+
+StudyPlan make_plan(const io::StudySpec& s) {
+  StudyPlan plan;
+  plan.study = s;
+  // Each factor level and the common keys alone first: an error then names its own line.
+  resolve(s, s.common, s.common_where, "");
+  for (const auto& f : s.factors)
+    for (const auto& level : f.levels) {
+      auto o = s.common;
+      o.push_back(f.key + "=" + level);
+      resolve(s, o, f.where, "level '" + level + "'");
+    }
+  std::vector<std::vector<double>> samples;
+  if (!s.design.empty()) {
+    samples = draw_samples(s.design, s.samples, s.parameters, stats::hash64("sampling " + std::to_string(s.sampling_seed)));
+    for (std::size_t j = 0; j < s.parameters.size(); ++j) {
+      auto o = s.common;
+      o.push_back(s.parameters[j].key + "=" + num(samples[0][j]));
+      resolve(s, o, s.parameters[j].where, "sample 1 = " + num(samples[0][j]));
+    }
+  }
+
+  // Conditions: the full grid (last factor fastest), crossed with the design's samples.
+  long grid = 1;
+  for (const auto& f : s.factors) grid *= long(f.levels.size());
+  const long nsamples = s.design.empty() ? 1 : s.samples;
+  for (long g = 0; g < grid; ++g)
+    for (long k = 0; k < nsamples; ++k) {
+      Condition c;
+      c.index = long(plan.conditions.size());
+      c.overrides = s.common;
+      long rest = g;
+      std::vector<std::pair<std::string, std::string>> values(s.factors.size());
+      for (long j = long(s.factors.size()) - 1; j >= 0; --j) {
+        const auto& f = s.factors[j];
+        values[j] = {f.key, f.levels[rest % long(f.levels.size())]};
+        rest /= long(f.levels.size());
+      }
+      for (const auto& v : values) c.values.push_back(v);
+      if (!s.design.empty())
+        for (std::size_t j = 0; j < s.parameters.size(); ++j) c.values.emplace_back(s.parameters[j].key, num(samples[k][j]));
+      for (const auto& [key, value] : c.values) c.overrides.push_back(key + "=" + value);
+      plan.conditions.push_back(std::move(c));
+    }
+
+  plan.per_condition = s.precision.enabled ? s.precision.max_replicas : s.packings;
+  plan.first_stage = s.precision.enabled ? s.precision.pilot : s.packings;
+  for (Condition& c : plan.conditions) {
+    for (long p = 0; p < plan.per_condition; ++p) {
+      ReplicaTask t;
+      t.index = long(plan.tasks.size());
+      t.condition = c.index;
+      t.packing = p;
+      const io::ReplicaSpec unseeded = resolve(s, c.overrides, s.file, "condition " + std::to_string(c.index + 1));
+      t.seed = packing_seed(s.seed, p, generation_inputs(unseeded));
+      t.overrides = c.overrides;
+      t.overrides.push_back("specimen.seed=" + std::to_string(t.seed));
+      const io::ReplicaSpec spec = resolve(s, t.overrides, s.file, "condition " + std::to_string(c.index + 1));
+      t.id = replica_id(spec);
+      t.expected_cost = expected_cost(spec);
+      if (p == 0) {
+        c.test = spec.loading.test;
+        c.waveform = spec.loading.test == "cyclic" ? spec.loading.waveform : "monotonic";
+        c.sigma3 = spec.consolidation.sigma3;
+        c.amplitude = spec.loading.amplitude;
+        c.csr = spec.loading.amplitude / (2 * c.sigma3);
+        c.static_ratio = spec.static_shear.q / c.sigma3;
+        c.Dr = spec.specimen.relative_density;
+        c.frequency = spec.loading.frequency;
+        c.cycle_limit = spec.loading.cycles;
+      }
+      plan.tasks.push_back(std::move(t));
+    }
+  }
+  return plan;
+}
+
+}  // namespace liq::ensemble

@@ -1,0 +1,33 @@
+#include "ensemble/precision.hpp"
+
+#include <cmath>
+
+#include "stats/censored_normal.hpp"
+#include "stats/intervals.hpp"
+#include "stats/two_stage.hpp"
+
+namespace liq::ensemble {
+
+long replicas_for(const StudyPlan& plan, const std::vector<lab::ReplicaResult>& pilots) {
+  const auto& p = plan.study.precision;
+  if (!p.enabled) return plan.per_condition;
+  std::vector<double> y;
+  std::vector<bool> censored;
+  for (const auto& r : pilots) {
+    if (r.status != "ok") continue;
+    y.push_back(std::log(r.N_L));
+    censored.push_back(r.censored);
+  }
+  bool any_censored = false;
+  for (bool c : censored) any_censored = any_censored || c;
+  double s0 = 0;
+  if (!any_censored) {
+    s0 = y.size() >= 2 ? stats::sample_sd(y) : 0;
+  } else {
+    const stats::CensoredFit f = stats::fit_censored_normal(std::vector<std::vector<double>>(y.size(), {1.0}), y, censored);
+    s0 = f.ok ? f.sigma : 0;
+  }
+  return stats::stein_replicas(s0, p.pilot, p.half_width, p.max_replicas);
+}
+
+}  // namespace liq::ensemble

@@ -1,0 +1,32 @@
+#pragma once
+// Durable results: one HDF5 file per finished replica, <dir>/<id>.h5, written to a temporary
+// name, fsync'd, renamed into place and the directory fsync'd (lab/replica_file.cpp), so a
+// SIGKILL at any moment leaves every finished replica whole; a half-written one is only ever a
+// `.partial` file, removed on the next start.
+#include <set>
+#include <string>
+
+#include "io/replica_spec.hpp"
+#include "lab/replica.hpp"
+
+namespace liq::ensemble {
+
+class ReplicaStore {
+ public:
+  explicit ReplicaStore(std::string dir);
+  const std::string& dir() const { return dir_; }
+  std::string path(const std::string& id) const;
+  bool has(const std::string& id) const;
+  std::set<std::string> finished() const;  // ids with a complete file
+  long remove_partials() const;            // leftovers of an interrupted write
+  void put(const std::string& id, const io::ReplicaSpec& spec, const lab::ReplicaResult& r) const;
+  lab::ReplicaResult get(const std::string& id) const;
+
+ private:
+  std::string dir_;
+};
+
+// "<study>.h5" -> "<study>.replicas"
+std::string store_dir_for(const std::string& study_file);
+
+}  // namespace liq::ensemble

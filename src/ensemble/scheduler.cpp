@@ -1,0 +1,366 @@
+#include "ensemble/scheduler.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "ensemble/precision.hpp"
+#include "io/replica_spec.hpp"
+
+namespace liq::ensemble {
+namespace {
+
+constexpr int kTagRequest = 11, kTagTask = 12;
+constexpr auto kPoll = std::chrono::milliseconds(20);
+
+// Waits for a request by testing and sleeping: Open MPI's blocking calls busy-poll a core.
+void sleep_wait(MPI_Request& rq) {
+  for (int done = 0;;) {
+    MPI_Test(&rq, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(kPoll);
+  }
+}
+
+// Runs one replica and stores it; false if its file could not be written.
+bool execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTask& t) {
+  io::ReplicaSpec spec;
+  lab::ReplicaResult r;
+  lab::Progress quiet;
+  try {
+    spec = io::read_replica_spec(plan.study.base, t.overrides);
+    r = lab::run_replica(spec, quiet);
+  } catch (const std::exception& e) {  // the plan resolved it once; the files may have changed
+    r.status = "failed";
+    r.stage = "configuration";
+    r.reason = e.what();
+  }
+  try {
+    store.put(t.id, spec, r);
+    return true;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "liq ensemble: replica %s: cannot store its result: %s\n", t.id.c_str(), e.what());
+    return false;
+  }
+}
+
+struct Outcome {
+  bool ok = true;       // status ok
+  bool stored = true;   // the file exists
+  double seconds = 0;
+};
+
+class Scheduler {
+ public:
+  Scheduler(const StudyPlan& plan, const ReplicaStore& store) : plan_(plan), store_(store) {
+    store_.remove_partials();
+    for (const std::string& id : store_.finished()) reused_.insert(id);
+    decided_.assign(plan.conditions.size(), !plan.study.precision.enabled);
+    count_.assign(plan.conditions.size(), plan.first_stage);
+    for (const std::string& id : reused_) note_finished(id, true);
+    for (std::size_t c = 0; c < plan.conditions.size(); ++c) try_decide(long(c));
+  }
+
+  // The next replica to run, or -1 when none is ready now.
+  long next() {
+    long best = -1;
+    double best_cost = -1;
+    std::set<std::string> seen;
+    for (std::size_t c = 0; c < plan_.conditions.size(); ++c)
+      for (long k = 0; k < count_[c]; ++k) {
+        const ReplicaTask& t = plan_.task(long(c), k);
+        if (outcome_.count(t.id) || running_.count(t.id) || !seen.insert(t.id).second) continue;
+        const double cost = expected_seconds(t);
+        if (cost > best_cost) best = t.index, best_cost = cost;
+      }
+    return best;
+  }
+  void start(long task) { running_.insert(plan_.tasks[task].id); }
+  void finish(long task, bool stored) {
+    const std::string& id = plan_.tasks[task].id;
+    running_.erase(id);
+    ++computed_;
+    note_finished(id, stored);
+    try_decide(plan_.tasks[task].condition);
+  }
+  bool all_done() const {
+    if (!running_.empty()) return false;
+    for (bool d : decided_)
+      if (!d) return false;
+    for (std::size_t c = 0; c < plan_.conditions.size(); ++c)
+      for (long k = 0; k < count_[c]; ++k)
+        if (!outcome_.count(plan_.task(long(c), k).id)) return false;
+    return true;
+  }
+  std::size_t running() const { return running_.size(); }
+  bool calibrated() const { return prior_done_ > 0; }
+
+  EnsembleReport report() const {
+    EnsembleReport r;
+    std::set<std::string> ids;
+    for (std::size_t c = 0; c < plan_.conditions.size(); ++c)
+      for (long k = 0; k < count_[c]; ++k) {
+        ++r.needed;
+        ids.insert(plan_.task(long(c), k).id);
+      }
+    r.distinct = long(ids.size());
+    for (const auto& id : ids) {
+      r.reused += reused_.count(id) ? 1 : 0;
+      auto it = outcome_.find(id);
+      if (it != outcome_.end() && !it->second.ok) ++r.failed;
+    }
+    r.computed = computed_;
+    return r;
+  }
+  // Seconds of work left, spread over `slots` ranks (a rough figure for the progress line).
+  double remaining_seconds(int slots) const {
+    double s = 0;
+    std::set<std::string> seen;
+    for (std::size_t c = 0; c < plan_.conditions.size(); ++c) {
+      const long n = decided_[c] ? count_[c] : plan_.per_condition;  // undecided: at most the cap
+      for (long k = 0; k < n; ++k) {
+        const ReplicaTask& t = plan_.task(long(c), k);
+        if (outcome_.count(t.id) || !seen.insert(t.id).second) continue;
+        s += (running_.count(t.id) ? 0.5 : 1.0) * expected_seconds(t);
+      }
+    }
+    return s / std::max(1, slots);
+  }
+
+ private:
+  void note_finished(const std::string& id, bool stored) {
+    Outcome o;
+    o.stored = stored;
+    if (stored) {
+      try {
+        const lab::ReplicaResult r = store_.get(id);
+        o.ok = r.status == "ok";
+        o.seconds = r.wall_seconds;
+        results_[id] = r;
+      } catch (const std::exception&) {
+        o.ok = false;
+      }
+    } else {
+      o.ok = false;
+    }
+    outcome_[id] = o;
+    for (const ReplicaTask& t : plan_.tasks)
+      if (t.id == id && o.seconds > 0) measured_[t.condition].push_back(o.seconds), prior_done_ += t.expected_cost;
+    if (o.seconds > 0) seconds_done_ += o.seconds;
+  }
+  void try_decide(long c) {
+    if (decided_[c]) return;
+    std::vector<lab::ReplicaResult> pilots;
+    for (long k = 0; k < plan_.first_stage; ++k) {
+      const std::string& id = plan_.task(c, k).id;
+      auto it = results_.find(id);
+      if (!outcome_.count(id)) return;  // a pilot still to run
+      lab::ReplicaResult r;
+      if (it == results_.end())
+        r.status = "failed";
+      else
+        r = it->second;
+      pilots.push_back(r);
+    }
+    count_[c] = replicas_for(plan_, pilots);
+    decided_[c] = true;
+  }
+  double expected_seconds(const ReplicaTask& t) const {
+    auto it = measured_.find(t.condition);
+    if (it != measured_.end() && !it->second.empty()) {
+      double s = 0;
+      for (double x : it->second) s += x;
+      return s / double(it->second.size());
+    }
+    const double per_unit = prior_done_ > 0 ? seconds_done_ / prior_done_ : 1.0;
+    return t.expected_cost * per_unit;
+  }
+
+  const StudyPlan& plan_;
+  const ReplicaStore& store_;
+  std::set<std::string> reused_, running_;
+  std::map<std::string, Outcome> outcome_;
+  std::map<std::string, lab::ReplicaResult> results_;
+  std::map<long, std::vector<double>> measured_;
+  std::vector<bool> decided_;
+  std::vector<long> count_;
+  long computed_ = 0;
+  double seconds_done_ = 0, prior_done_ = 0;
+};
+
+// Rank 0's own replicas run on this thread; the main thread hands them over through here.
+class LocalWorker {
+ public:
+  LocalWorker(const StudyPlan& plan, const ReplicaStore& store)
+      : thread_([this, &plan, &store] {
+          for (;;) {
+            long task;
+            {
+              std::unique_lock lock(m_);
+              cv_.wait(lock, [this] { return assigned_ >= 0 || stop_; });
+              if (stop_) return;
+              task = assigned_;
+            }
+            const bool stored = execute(plan, store, plan.tasks[task]);
+            std::lock_guard lock(m_);
+            assigned_ = -1;
+            finished_ = task;
+            stored_ = stored;
+          }
+        }) {}
+  ~LocalWorker() {
+    {
+      std::lock_guard lock(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  bool idle() {
+    std::lock_guard lock(m_);
+    return assigned_ < 0 && finished_ < 0;
+  }
+  void assign(long task) {
+    {
+      std::lock_guard lock(m_);
+      assigned_ = task;
+    }
+    cv_.notify_all();
+  }
+  // The task it finished since the last call, or -1.
+  long take_finished(bool& stored) {
+    std::lock_guard lock(m_);
+    const long t = finished_;
+    finished_ = -1;
+    stored = stored_;
+    return t;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  long assigned_ = -1, finished_ = -1;
+  bool stored_ = true, stop_ = false;
+  std::thread thread_;
+};
+
+EnsembleReport schedule(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, int size, bool quiet) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  Scheduler s(plan, store);
+  {
+    const EnsembleReport r = s.report();
+    if (!quiet)
+      std::fprintf(stderr, "ensemble: %zu conditions, %ld replicas planned (%ld distinct), %ld already finished, %d ranks\n",
+                   plan.conditions.size(), r.needed, r.distinct, r.reused, size);
+  }
+  std::vector<int> idle;  // worker ranks waiting for a task
+  LocalWorker local(plan, store);
+  double last_print = -1e9;
+  for (;;) {
+    bool progressed = false;
+    for (int flag = 1; flag;) {
+      MPI_Status st;
+      MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, comm, &flag, &st);
+      if (!flag) break;
+      long msg[2];
+      MPI_Recv(msg, 2, MPI_LONG, st.MPI_SOURCE, kTagRequest, comm, MPI_STATUS_IGNORE);
+      if (msg[0] >= 0) s.finish(msg[0], msg[1] != 0);
+      idle.push_back(st.MPI_SOURCE);
+      progressed = true;
+    }
+    bool stored;
+    if (const long t = local.take_finished(stored); t >= 0) {
+      s.finish(t, stored);
+      progressed = true;
+    }
+    while (!idle.empty()) {
+      const long t = s.next();
+      if (t < 0) break;
+      s.start(t);
+      MPI_Send(&t, 1, MPI_LONG, idle.back(), kTagTask, comm);
+      idle.pop_back();
+    }
+    if (local.idle())
+      if (const long t = s.next(); t >= 0) {
+        s.start(t);
+        local.assign(t);
+      }
+    if (s.all_done() && int(idle.size()) == size - 1 && local.idle()) break;
+    if (!quiet && (progressed ? elapsed() - last_print > 2 : elapsed() - last_print > 30)) {
+      last_print = elapsed();
+      const EnsembleReport r = s.report();
+      char eta[48] = "after the first replica";  // until then the cost prior has no unit
+      if (s.calibrated()) std::snprintf(eta, sizeof eta, "~%.0f s", s.remaining_seconds(size));
+      std::fprintf(stderr, "ensemble: %ld/%ld done (%ld reused), %zu running, %ld failed; elapsed %.0f s, to finish %s\n",
+                   r.reused + r.computed, r.distinct, r.reused, s.running(), r.failed, elapsed(), eta);
+    }
+    if (!progressed) std::this_thread::sleep_for(kPoll);
+  }
+  const long stop = -1;
+  for (int rank : idle) MPI_Send(&stop, 1, MPI_LONG, rank, kTagTask, comm);
+  EnsembleReport r = s.report();
+  r.wall_seconds = elapsed();
+  return r;
+}
+
+void work(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm) {
+  long msg[2] = {-1, 0};
+  for (;;) {
+    MPI_Send(msg, 2, MPI_LONG, 0, kTagRequest, comm);
+    long task = -1;
+    MPI_Request rq;
+    MPI_Irecv(&task, 1, MPI_LONG, 0, kTagTask, comm, &rq);
+    sleep_wait(rq);
+    if (task < 0) return;
+    msg[0] = task;
+    msg[1] = execute(plan, store, plan.tasks[task]) ? 1 : 0;
+  }
+}
+
+}  // namespace
+
+EnsembleReport run_ensemble(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, bool quiet) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  EnsembleReport r;
+  if (rank == 0)
+    r = schedule(plan, store, comm, size, quiet);
+  else
+    work(plan, store, comm);
+  MPI_Request rq;
+  MPI_Ibarrier(comm, &rq);
+  sleep_wait(rq);
+  return r;
+}
+
+std::vector<std::vector<long>> replicas_in_use(const StudyPlan& plan, const ReplicaStore& store) {
+  std::vector<std::vector<long>> out(plan.conditions.size());
+  for (std::size_t c = 0; c < plan.conditions.size(); ++c) {
+    long n = plan.first_stage;
+    if (plan.study.precision.enabled) {
+      std::vector<lab::ReplicaResult> pilots;
+      for (long k = 0; k < plan.first_stage; ++k) {
+        const std::string& id = plan.task(long(c), k).id;
+        lab::ReplicaResult r;
+        if (store.has(id))
+          r = store.get(id);
+        else
+          r.status = "failed";
+        pilots.push_back(r);
+      }
+      n = replicas_for(plan, pilots);
+    }
+    for (long k = 0; k < n; ++k) out[c].push_back(plan.task(long(c), k).index);
+  }
+  return out;
+}
+
+}  // namespace liq::ensemble
