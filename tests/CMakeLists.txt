@@ -7,7 +7,7 @@ function(liq_test_dir dir)
   foreach(src ${sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${dir}_${name} ${src})
-    target_link_libraries(${dir}_${name} PRIVATE liq_lab liq_measure liq_io liq_dem GTest::gtest_main)
+    target_link_libraries(${dir}_${name} PRIVATE liq_ensemble liq_lab liq_measure liq_io liq_dem GTest::gtest_main)
     target_include_directories(${dir}_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${dir}_${name} PRIVATE LIQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       LIQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -27,3 +27,5 @@ set_tests_properties(physics/undrained_elastic_test PROPERTIES COST 1000 TIMEOUT
 # with build/tests/physics_consolidation_cylinder_test.
 set_tests_properties(physics/consolidation_cylinder_test PROPERTIES DISABLED TRUE TIMEOUT 2400)
 set_tests_properties(physics/loading_rate_test physics/trends_test PROPERTIES COST 300)
+# MPI: every ensemble run is `mpirun -np 1..3` of the built liq, started by the test itself.
+set_tests_properties(integration/ensemble_test PROPERTIES COST 500 TIMEOUT 2400 DEPENDS integration/quick_cyclic_test)

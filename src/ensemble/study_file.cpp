@@ -36,7 +36,7 @@ void write_summary(const io::H5Group& root, const StudyPlan& plan, const StudySu
       NL.push_back(x.N_L), boot.push_back(x.N_L_boot), km.push_back(x.km_median);
       pl.push_back(x.liquefied_fraction), ru.push_back(x.ru_peak), pq.push_back(x.peak_q);
       Estimate ce, be;
-      if (x.curve >= 0) {
+      if (x.curve >= 0 && s.curves[x.curve].fit.ok) {
         const auto& f = s.curves[x.curve].fit;
         ce.value = f.crr15.estimate, ce.lo = f.crr15.lo, ce.hi = f.crr15.hi;
         be.value = f.b.estimate, be.lo = f.b.lo, be.hi = f.b.hi;

@@ -1,0 +1,380 @@
+// `liq ensemble` under mpirun (issue 4, acceptance 2-6): determinism across rank counts with
+// and without a precision target, common random numbers, SIGKILL and resume, a failing
+// replica, a censored condition. The studies use the quick replica at a 2-cycle limit so each
+// replica costs seconds; they are written into the test's own directory.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "io/hdf5_file.hpp"
+#include "stats/intervals.hpp"
+#include "stats/two_stage.hpp"
+#include "support/lab_fixtures.hpp"
+
+namespace liq {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kLiq = std::string(LIQ_BINARY_DIR) + "/liq";
+
+fs::path work_dir() {
+  static const fs::path d = [] {
+    fs::path p = fs::path(LIQ_BINARY_DIR) / "test-ensemble";
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+// A study over the quick replica; `body` holds the factors (and anything else).
+std::string write_study(const std::string& name, const std::string& body) {
+  const fs::path p = work_dir() / (name + ".yaml");
+  std::ofstream f(p);
+  f << "name: " << name << "\nseed: 7\nbase: " << test::config_path("quick.yaml") << "\n"
+    << "cache_dir: " << test::test_cache_dir() << "\n" << body;
+  return p.string();
+}
+
+// The common study of these tests: a censored condition (8 kPa cannot liquefy in 2 cycles) and
+// one in which one of the two packings liquefies, on the same 2 packings.
+const char* kStudyBody =
+    "packings: 2\n"
+    "set:\n  loading.cycles: 2\n"
+    "factors:\n  loading.amplitude: [8.0e3, 45.0e3]\n";
+
+std::vector<std::string> mpirun(int ranks, const std::string& study, const std::string& out,
+                                const std::string& extra = "") {
+  std::vector<std::string> argv = {"mpirun", "-np", std::to_string(ranks)};
+  if (ranks > 2) argv.push_back("--oversubscribe");
+  for (const char* a : {"--mca", "btl", "self,vader"}) argv.push_back(a);  // one node
+  argv.insert(argv.end(), {kLiq, "ensemble", study, "-o", out});
+  if (!extra.empty()) argv.push_back(extra);
+  return argv;
+}
+
+void allow_root() {
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+}
+
+// Starts argv in a new session (so the whole job can be killed at once); output to `log`.
+pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
+  allow_root();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setsid();
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> a;
+    for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+    a.push_back(nullptr);
+    execvp(a[0], a.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run(const std::vector<std::string>& argv, const std::string& log) { return wait_exit(spawn(argv, log)); }
+
+std::string read_file(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// SIGKILL to every process of the session: mpirun and all ranks at the same instant, as a
+// node losing power would.
+void kill_session(pid_t sid) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream st(e.path() / "stat");
+    std::string line;
+    std::getline(st, line);
+    const auto close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    std::string state;
+    long ppid, pgrp, session;
+    rest >> state >> ppid >> pgrp >> session;
+    if (session == sid) kill(std::stol(name), SIGKILL);
+  }
+}
+
+// Every dataset under the given groups, as raw bytes: identical bytes = identical results.
+std::map<std::string, std::string> datasets(const std::string& file, const std::vector<std::string>& groups) {
+  std::map<std::string, std::string> out;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0) << file;
+  struct Ctx {
+    hid_t f;
+    std::string base;
+    std::map<std::string, std::string>* out;
+  };
+  for (const auto& g : groups) {
+    Ctx ctx{f, g, &out};
+    H5Ovisit_by_name2(
+        f, g.c_str(), H5_INDEX_NAME, H5_ITER_INC,
+        [](hid_t loc, const char* name, const H5O_info_t* info, void* p) -> herr_t {
+          auto* c = static_cast<Ctx*>(p);
+          if (info->type != H5O_TYPE_DATASET) return 0;
+          const hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+          const hid_t t = H5Dget_type(d);
+          const hid_t s = H5Dget_space(d);
+          std::string bytes(std::size_t(H5Sget_simple_extent_npoints(s)) * H5Tget_size(t), '\0');
+          if (!bytes.empty()) H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+          (*c->out)[c->base + "/" + name] = bytes;
+          H5Sclose(s), H5Tclose(t), H5Dclose(d);
+          return 0;
+        },
+        &ctx, H5O_INFO_BASIC, H5P_DEFAULT);
+  }
+  H5Fclose(f);
+  return out;
+}
+
+// The parts of a study file that must not depend on ranks, order or interruptions: the
+// condition and replica tables, every replica's records, and the summaries (run timing and
+// each replica's wall time are the only things left out).
+std::map<std::string, std::string> outcome(const std::string& file) {
+  auto d = datasets(file, {"/conditions", "/replica_table", "/summary"});
+  for (auto& [k, v] : datasets(file, {"/replicas"}))
+    if (k.find("/series/") != std::string::npos || k.find("/extrema/") != std::string::npos) d[k] = v;
+  return d;
+}
+
+void expect_same(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b,
+                 const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (const auto& [k, v] : a) {
+    auto it = b.find(k);
+    ASSERT_NE(it, b.end()) << what << ": " << k;
+    EXPECT_TRUE(it->second == v) << what << ": " << k << " differs";
+  }
+}
+
+std::vector<std::string> strings(const std::string& file, const std::string& group, const std::string& name) {
+  const io::H5File f = io::H5File::open_read(file);
+  return f.root().open_group(group).read_strings(name);
+}
+std::vector<long> longs(const std::string& file, const std::string& group, const std::string& name) {
+  const io::H5File f = io::H5File::open_read(file);
+  return f.root().open_group(group).read_longs(name);
+}
+
+std::string out_path(const std::string& name) { return (work_dir() / (name + ".h5")).string(); }
+
+// np = 1, 2, 3 of the common study; computed once, used by several tests.
+const std::string& reference(int ranks) {
+  static std::map<int, std::string> done;
+  if (!done.count(ranks)) {
+    const std::string study = write_study("common", kStudyBody);
+    const std::string out = out_path("common_np" + std::to_string(ranks));
+    const int rc = run(mpirun(ranks, study, out), out + ".log");
+    EXPECT_EQ(rc, 0) << read_file(out + ".log");
+    done[ranks] = out;
+  }
+  return done[ranks];
+}
+
+TEST(Ensemble, SameResultsOnOneTwoAndThreeRanks) {
+  const auto one = outcome(reference(1));
+  ASSERT_FALSE(one.empty());
+  expect_same(one, outcome(reference(2)), "np 2 vs np 1");
+  expect_same(one, outcome(reference(3)), "np 3 vs np 1");
+  // The summary table printed on stdout is the same too.
+  const std::string log = read_file(reference(1) + ".log");
+  EXPECT_NE(log.find("condition"), std::string::npos) << log;
+}
+
+TEST(Ensemble, SameResultsWithAPrecisionTarget) {
+  // 80 kPa liquefies every pilot within 3 cycles here, with a wide spread: the Stein rule
+  // (pilots of 3, half-width 0.9 on ln N_L) then asks for more than the pilots, up to the cap
+  // of 5. The count must follow from the pilots alone, so every rank count agrees on it.
+  const std::string study = write_study(
+      "precision", "set:\n  loading.cycles: 3\nfactors:\n  loading.amplitude: [80.0e3]\n"
+                   "precision:\n  half_width: 0.9\n  pilot: 3\n  max_replicas: 5\n");
+  std::map<std::string, std::string> first;
+  for (int ranks : {1, 2, 3}) {
+    const std::string out = out_path("precision_np" + std::to_string(ranks));
+    ASSERT_EQ(run(mpirun(ranks, study, out), out + ".log"), 0) << read_file(out + ".log");
+    const auto n = longs(out, "summary/conditions", "n");
+    ASSERT_EQ(n.size(), 1u);
+    const io::H5File file = io::H5File::open_read(out);
+    const auto NL = file.root().open_group("replica_table").read_doubles("N_L");
+    const auto cens = file.root().open_group("replica_table").read_longs("censored");
+    ASSERT_GE(NL.size(), 3u);
+    std::vector<double> lnN;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(cens[k], 0) << "pilot " << k << " censored: the study no longer tests stage 2";
+      lnN.push_back(std::log(NL[k]));
+    }
+    const long expected = stats::stein_replicas(stats::sample_sd(lnN), 3, 0.9, 5);
+    EXPECT_EQ(n[0], expected);
+    EXPECT_GT(n[0], 3) << "the second stage ran";
+    RecordProperty("replicas_np" + std::to_string(ranks), std::to_string(n[0]));
+    const auto o = outcome(out);
+    if (first.empty())
+      first = o;
+    else
+      expect_same(first, o, "precision study, np " + std::to_string(ranks));
+  }
+}
+
+TEST(Ensemble, ConditionsShareTheirPackings) {
+  const std::string f = reference(2);
+  const auto cond = longs(f, "replica_table", "condition");
+  const auto pack = longs(f, "replica_table", "packing");
+  const auto digest = strings(f, "replica_table", "packing_digest");
+  ASSERT_EQ(cond.size(), 4u);
+  std::map<long, std::set<std::string>> by_packing;
+  std::set<std::string> all;
+  for (std::size_t k = 0; k < cond.size(); ++k) {
+    ASSERT_EQ(digest[k].size(), 16u);
+    by_packing[pack[k]].insert(digest[k]);
+    all.insert(digest[k]);
+  }
+  for (const auto& [p, d] : by_packing) EXPECT_EQ(d.size(), 1u) << "packing " << p << " differs between conditions";
+  EXPECT_EQ(all.size(), 2u) << "two packings, two different digests";
+}
+
+TEST(Ensemble, CensoredConditionIsNotReportedAsLiquefied) {
+  const std::string f = reference(2);
+  const auto liq = longs(f, "summary/conditions", "liquefied");
+  const auto cens = longs(f, "summary/conditions", "censored");
+  const auto method = strings(f, "summary/conditions", "method");
+  // Condition 1 (8 kPa, CSR 0.04, 2-cycle limit): every replica right-censored.
+  EXPECT_EQ(liq[0], 0);
+  EXPECT_EQ(cens[0], 2);
+  EXPECT_EQ(method[0], "above_limit");
+  const io::H5File file = io::H5File::open_read(f);
+  const auto NL = file.root().open_group("summary/conditions").read_doubles("N_L");
+  EXPECT_TRUE(std::isnan(NL[0])) << "no point estimate, only N_L > limit";
+  const std::string table = read_file(reference(2) + ".log");
+  EXPECT_NE(table.find("> 2"), std::string::npos) << table;
+  // Condition 2 (45 kPa) liquefies at least once; its estimate is censoring-aware if any is censored.
+  EXPECT_GE(liq[1], 1);
+  if (cens[1] > 0) {
+    EXPECT_NE(method[1], "t");
+  }
+}
+
+TEST(Ensemble, FailingReplicaIsRecordedAndTheStudyCompletes) {
+  // dt = 1 s is far above the stable step: known only once the specimen exists, so the
+  // replica fails at run time with its reason; the other condition runs normally.
+  const std::string study = write_study(
+      "failing", "packings: 1\nset:\n  loading.cycles: 1\nfactors:\n  timestep.dt: [0.0, 1.0]\n");
+  const std::string out = out_path("failing");
+  ASSERT_EQ(run(mpirun(2, study, out), out + ".log"), 0) << read_file(out + ".log");
+  const auto status = strings(out, "replica_table", "status");
+  const auto reason = strings(out, "replica_table", "reason");
+  ASSERT_EQ(status.size(), 2u);
+  EXPECT_EQ(status[0], "ok");
+  EXPECT_EQ(status[1], "failed");
+  EXPECT_NE(reason[1].find("stable step"), std::string::npos) << reason[1];
+  EXPECT_EQ(longs(out, "summary/conditions", "failed")[1], 1);
+  EXPECT_EQ(longs(out, "summary/conditions", "censored")[1], 0) << "failed is not censored";
+}
+
+struct FileStamp {
+  ino_t inode;
+  long mtime_ns;
+  bool operator==(const FileStamp& o) const { return inode == o.inode && mtime_ns == o.mtime_ns; }
+};
+std::map<std::string, FileStamp> finished_files(const fs::path& store) {
+  std::map<std::string, FileStamp> m;
+  if (!fs::exists(store)) return m;
+  for (const auto& e : fs::directory_iterator(store))
+    if (e.path().extension() == ".h5") {
+      struct stat st;
+      stat(e.path().c_str(), &st);
+      m[e.path().filename().string()] = {st.st_ino, st.st_mtim.tv_sec * 1000000000L + st.st_mtim.tv_nsec};
+    }
+  return m;
+}
+
+// Runs until the store holds `files` finished replicas (or a partial appears, when
+// `at_partial`), then SIGKILLs the whole job.
+void run_and_kill(const std::string& study, const std::string& out, std::size_t files, bool at_partial,
+                  bool resume) {
+  const fs::path store = fs::path(out).replace_extension().string() + ".replicas";
+  const pid_t pid = spawn(mpirun(2, study, out, resume ? "--resume" : ""), out + ".kill.log");
+  const auto t0 = std::chrono::steady_clock::now();
+  for (;;) {
+    bool partial = false;
+    if (fs::exists(store))
+      for (const auto& e : fs::directory_iterator(store)) partial = partial || e.path().extension() == ".partial";
+    if (finished_files(store).size() >= files || (at_partial && partial)) break;
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::minutes(5)) break;
+    int st;
+    if (waitpid(pid, &st, WNOHANG) == pid) return;  // finished before the kill point
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  kill_session(pid);
+  wait_exit(pid);
+  // Every process of the job is gone before the next start.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+}
+
+TEST(Ensemble, KilledAndResumedGivesTheSameSummaryAndRerunsNothingFinished) {
+  const std::string ref = reference(2);
+  const std::string study = write_study("common", kStudyBody);
+  const std::string out = out_path("resumed");
+  const fs::path store = fs::path(out).replace_extension().string() + ".replicas";
+  // Kill 1: after the first finished replica. Kill 2 (resumed): as soon as a replica file is
+  // being written, or after the second. Then a half-written file as a kill in mid-write leaves.
+  run_and_kill(study, out, 1, false, false);
+  ASSERT_GE(finished_files(store).size(), 1u);
+  const auto after_first = finished_files(store);
+  run_and_kill(study, out, 2, true, true);
+  const auto before_final = finished_files(store);
+  for (const auto& [name, stamp] : after_first) {
+    ASSERT_TRUE(before_final.count(name)) << name << " lost";
+    EXPECT_TRUE(before_final.at(name) == stamp) << name << " was rewritten";
+  }
+  {
+    const std::string victim = (store / "0123456789abcdef.h5.partial").string();
+    std::ofstream f(victim, std::ios::binary);
+    f << "\x89HDF\r\n";  // the first bytes of an HDF5 file, and nothing more
+  }
+  ASSERT_LT(before_final.size(), 4u) << "the kills came too late to test anything";
+  // Without --resume the finished replicas are protected, not overwritten.
+  EXPECT_EQ(run(mpirun(2, study, out), out + ".refused.log"), 2);
+  ASSERT_EQ(run(mpirun(2, study, out, "--resume"), out + ".log"), 0) << read_file(out + ".log");
+  const auto after = finished_files(store);
+  for (const auto& [name, stamp] : before_final) {
+    ASSERT_TRUE(after.count(name)) << name << " lost";
+    EXPECT_TRUE(after.at(name) == stamp) << name << " was rerun";
+  }
+  EXPECT_FALSE(fs::exists(store / "0123456789abcdef.h5.partial"));
+  const std::string log = read_file(out + ".log");
+  const std::string expect = std::to_string(before_final.size()) + " reused, " +
+                             std::to_string(4 - before_final.size()) + " computed now";
+  EXPECT_NE(log.find(expect), std::string::npos) << "expected '" << expect << "' in\n" << log;
+  expect_same(outcome(ref), outcome(out), "resumed vs uninterrupted");
+}
+
+}  // namespace
+}  // namespace liq
