@@ -4,6 +4,7 @@
 #include <mpi.h>
 
 #include <cstdio>
+#include <set>
 
 #include "cli/commands.hpp"
 #include "cli/summary_table.hpp"
@@ -20,8 +21,24 @@ namespace {
 struct EnsembleOptions {
   std::string study;
   std::string output = "study.h5";
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, dry_run = false;
 };
+
+// What a study would run, before anyone spends a cluster allocation on it.
+void print_plan(const ensemble::StudyPlan& plan) {
+  std::set<std::string> ids;
+  for (const auto& t : plan.tasks)
+    if (t.packing < plan.first_stage) ids.insert(t.id);
+  std::printf("%s: %zu conditions x %ld replicas%s = %zu distinct replicas (equal resolved inputs run once)\n",
+              plan.study.name.c_str(), plan.conditions.size(), plan.first_stage,
+              plan.study.precision.enabled ? " (pilots; up to max_replicas after them)" : "", ids.size());
+  for (const auto& c : plan.conditions) {
+    std::printf("%4ld  %-12s CSR %.4g  q_s/sigma3 %.3g  Dr %.3g  f %.3g Hz  limit %ld", c.index + 1,
+                c.waveform.c_str(), c.csr, c.static_ratio, c.Dr, c.frequency, c.cycle_limit);
+    for (const auto& [k, v] : c.values) std::printf("  %s=%s", k.c_str(), v.c_str());
+    std::printf("\n");
+  }
+}
 
 int run(const EnsembleOptions& o, int rank, int size) {
   ensemble::StudyPlan plan;
@@ -30,6 +47,10 @@ int run(const EnsembleOptions& o, int rank, int size) {
   } catch (const std::exception& e) {
     if (rank == 0) std::fprintf(stderr, "liq ensemble: %s\n", e.what());
     return 2;
+  }
+  if (o.dry_run) {
+    if (rank == 0) print_plan(plan);
+    return 0;
   }
   const std::string dir = ensemble::store_dir_for(o.output);
   long refuse = 0;
@@ -91,6 +112,7 @@ void add_ensemble_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "study HDF5 file; replicas go to <output>.replicas/");
   cmd->add_flag("--resume", o->resume, "keep the finished replicas in the store and run the rest");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress lines");
+  cmd->add_flag("--dry-run", o->dry_run, "print the conditions and replica count, run nothing");
   cmd->callback([o] {
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);

@@ -13,9 +13,11 @@
 namespace liq::ensemble {
 namespace {
 
+// Sampled values are rounded to 6 significant digits before use, so the value a table shows
+// is exactly the value the replica ran with.
 std::string num(double x) {
   char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
+  std::snprintf(b, sizeof b, "%.6g", x);
   return b;
 }
 
@@ -69,15 +71,31 @@ StudyPlan make_plan(const io::StudySpec& s) {
     }
   }
 
-  // Conditions: the full grid (last factor fastest), crossed with the design's samples.
+  for (std::size_t i = 0; i < s.listed.size(); ++i) {
+    auto o = s.common;
+    for (const auto& [k, v] : s.listed[i]) o.push_back(k + "=" + v);
+    resolve(s, o, s.listed_where, "item " + std::to_string(i + 1));
+  }
+
+  // Conditions: the listed ones (or just the base), crossed with the full grid (last factor
+  // fastest), crossed with the design's samples.
   long grid = 1;
   for (const auto& f : s.factors) grid *= long(f.levels.size());
   const long nsamples = s.design.empty() ? 1 : s.samples;
-  for (long g = 0; g < grid; ++g)
-    for (long k = 0; k < nsamples; ++k) {
+  const long nlisted = s.listed.empty() ? 1 : long(s.listed.size());
+  for (long n = 0; n < nlisted * grid * nsamples; ++n) {
+    const long l = n / (grid * nsamples), g = (n / nsamples) % grid, k = n % nsamples;
+    {
       Condition c;
       c.index = long(plan.conditions.size());
       c.overrides = s.common;
+      if (!s.listed.empty())
+        for (const auto& key : s.listed_keys) {
+          std::string v = "-";
+          for (const auto& [lk, lv] : s.listed[l])
+            if (lk == key) v = lv, c.overrides.push_back(key + "=" + lv);
+          c.values.emplace_back(key, v);
+        }
       long rest = g;
       std::vector<std::pair<std::string, std::string>> values(s.factors.size());
       for (long j = long(s.factors.size()) - 1; j >= 0; --j) {
@@ -88,9 +106,11 @@ StudyPlan make_plan(const io::StudySpec& s) {
       for (const auto& v : values) c.values.push_back(v);
       if (!s.design.empty())
         for (std::size_t j = 0; j < s.parameters.size(); ++j) c.values.emplace_back(s.parameters[j].key, num(samples[k][j]));
-      for (const auto& [key, value] : c.values) c.overrides.push_back(key + "=" + value);
+      for (std::size_t j = s.listed_keys.size(); j < c.values.size(); ++j)
+        c.overrides.push_back(c.values[j].first + "=" + c.values[j].second);
       plan.conditions.push_back(std::move(c));
     }
+  }
 
   plan.per_condition = s.precision.enabled ? s.precision.max_replicas : s.packings;
   plan.first_stage = s.precision.enabled ? s.precision.pilot : s.packings;

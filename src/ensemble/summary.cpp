@@ -244,7 +244,7 @@ StudySummary summarize(const StudyPlan& plan, const std::vector<std::vector<lab:
     std::map<long, std::vector<std::pair<double, double>>> by_packing;
     for (const Condition& c : plan.conditions) {
       if (c.test != "cyclic") continue;
-      const double x = std::stod(c.values[plan.study.factors.size() + j].second);
+      const double x = std::stod(c.values[plan.study.listed_keys.size() + plan.study.factors.size() + j].second);
       for (std::size_t k = 0; k < results[c.index].size(); ++k) {
         const auto& r = results[c.index][k];
         if (r.status != "ok") continue;

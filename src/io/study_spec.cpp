@@ -80,13 +80,33 @@ StudySpec read_study_spec(const std::string& file) {
     }
     q.finish();
   }
+  if (r.has("conditions")) {
+    s.listed_where = r.where("conditions");
+    const YAML::Node list = r.node()["conditions"];
+    r.accept("conditions");
+    if (!list.IsSequence() || list.size() == 0)
+      throw ConfigError(s.listed_where + ": must be a non-empty list of maps (key.path: value)");
+    std::set<std::string> keys;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      ConfigReader item(list[i], file, "conditions[" + std::to_string(i + 1) + "]", YAML::Node(YAML::NodeType::Map));
+      std::vector<std::pair<std::string, std::string>> c;
+      for (const std::string& k : item.keys()) {
+        if (seen.count(k)) throw ConfigError(item.where(k) + ": is also set for every replica under 'set'");
+        c.emplace_back(k, item.text(k));
+        if (keys.insert(k).second) s.listed_keys.push_back(k);
+      }
+      item.finish();
+      s.listed.push_back(c);
+    }
+    for (const auto& k : s.listed_keys) seen.insert(k);
+  }
   {
     ConfigReader f = r.section("factors");
     for (const std::string& k : f.keys()) {
       Factor fac;
       fac.key = k;
       fac.where = f.where(k);
-      if (seen.count(k)) throw ConfigError(fac.where + ": is also set for every replica under 'set'");
+      if (seen.count(k)) throw ConfigError(fac.where + ": is also set under 'set' or 'conditions'");
       fac.levels = f.scalars(k);
       std::set<std::string> distinct(fac.levels.begin(), fac.levels.end());
       if (distinct.size() != fac.levels.size())

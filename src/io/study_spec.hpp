@@ -6,6 +6,7 @@
 // Keys, units and ranges are listed in README.md.
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace liq::io {
@@ -47,6 +48,11 @@ struct StudySpec {
   long packings = 1;       // replicas (packing seeds) per condition without a precision target
   std::vector<std::string> common;  // `key=value` applied to every replica (set:, liquefaction:)
   std::string common_where;
+  // Explicit conditions (a list of key -> value maps, e.g. the paper's six tests), crossed with
+  // the grid; a key one condition leaves out keeps the base config's value ("-" in tables).
+  std::vector<std::vector<std::pair<std::string, std::string>>> listed;
+  std::vector<std::string> listed_keys;  // union, in order of first appearance
+  std::string listed_where;
   std::vector<Factor> factors;
   std::string design;      // "" (grid only) | "latin_hypercube" | "monte_carlo"
   long samples = 0;
