@@ -1,0 +1,84 @@
+// Seeds, ids and sampling designs of a study plan (DESIGN.md section 5).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "ensemble/identity.hpp"
+#include "ensemble/plan.hpp"
+#include "ensemble/sampling.hpp"
+#include "io/study_spec.hpp"
+#include "support/lab_fixtures.hpp"
+
+namespace liq {
+namespace {
+
+ensemble::StudyPlan plan_of(const std::string& body) {
+  const auto p = std::filesystem::path(LIQ_BINARY_DIR) / "study_plan.yaml";
+  std::ofstream(p) << "name: plan\nseed: 3\nbase: " << test::config_path("quick.yaml") << "\n" << body;
+  return ensemble::make_plan(io::read_study_spec(p.string()));
+}
+
+TEST(StudyPlan, GridOrderSeedsAndIds) {
+  const auto plan = plan_of(
+      "packings: 2\nfactors:\n  loading.amplitude: [30.0e3, 40.0e3]\n  loading.frequency: [0.5, 1.0]\n"
+      "  specimen.particles: [600, 800]\n");
+  ASSERT_EQ(plan.conditions.size(), 8u);
+  ASSERT_EQ(plan.tasks.size(), 16u);
+  // Last factor fastest.
+  EXPECT_EQ(plan.conditions[0].values[2].second, "600");
+  EXPECT_EQ(plan.conditions[1].values[2].second, "800");
+  EXPECT_EQ(plan.conditions[2].values[1].second, "1.0");
+  EXPECT_EQ(plan.conditions[4].values[0].second, "40.0e3");
+  std::set<std::string> ids;
+  for (const auto& t : plan.tasks) ids.insert(t.id);
+  // Frequencies resolve to the same replica: 2 amplitudes x 2 sizes x 2 packings distinct.
+  EXPECT_EQ(ids.size(), 8u);
+  EXPECT_EQ(plan.task(0, 0).id, plan.task(2, 0).id) << "0.5 Hz and 1 Hz: one computation";
+  // A packing's seed ignores the loading but not the particle count.
+  EXPECT_EQ(plan.task(0, 1).seed, plan.task(4, 1).seed);
+  EXPECT_NE(plan.task(0, 1).seed, plan.task(1, 1).seed);
+  EXPECT_NE(plan.task(0, 0).seed, plan.task(0, 1).seed);
+  EXPECT_NE(plan.task(0, 0).id, plan.task(4, 0).id) << "amplitude enters the id";
+}
+
+TEST(StudyPlan, ListedConditionsKeepBaseValues) {
+  const auto plan = plan_of(
+      "conditions:\n  - {loading.amplitude: 20.0e3}\n  - {loading.amplitude: 20.0e3, specimen.relative_density: 0.6}\n");
+  ASSERT_EQ(plan.conditions.size(), 2u);
+  EXPECT_EQ(plan.conditions[0].values[1].second, "-");
+  EXPECT_DOUBLE_EQ(plan.conditions[0].Dr, 0.4);  // quick.yaml's own value
+  EXPECT_DOUBLE_EQ(plan.conditions[1].Dr, 0.6);
+  // The density target is not a generation input: both start from the same cloud.
+  EXPECT_EQ(plan.task(0, 0).seed, plan.task(1, 0).seed);
+}
+
+TEST(Sampling, LatinHypercubeHasOneDrawPerStratum) {
+  io::SampledParameter u{"a", {"uniform", 0.0, 1.0, 0.0, 1.0}, ""};
+  io::SampledParameter n{"b", {"normal", 10.0, 2.0, 7.0, 12.0}, ""};
+  const auto s = ensemble::draw_samples("latin_hypercube", 50, {u, n}, 42);
+  std::vector<int> strata(50, 0);
+  for (const auto& row : s) {
+    ++strata[std::min(49, int(row[0] * 50))];
+    EXPECT_GE(row[1], 7.0);
+    EXPECT_LE(row[1], 12.0);
+  }
+  for (int c : strata) EXPECT_EQ(c, 1);
+  // The truncated normal's strata are equal-probability: its mean is the truncated mean.
+  // E[X | 7 <= X <= 12] for N(10, 2): 10 + 2 (phi(-1.5) - phi(1)) / (Phi(1) - Phi(-1.5)) = 9.7096.
+  double m = 0;
+  for (const auto& row : s) m += row[1] / 50;
+  EXPECT_NEAR(m, 9.7096, 0.02);  // LHS error of the mean is far below the MC sd 0.17
+}
+
+TEST(Sampling, LognormalQuantiles) {
+  const io::Distribution d{"lognormal", 2.0, 0.5};
+  EXPECT_NEAR(ensemble::quantile(d, 0.5), 2.0, 1e-12);
+  EXPECT_NEAR(ensemble::quantile(d, 0.8413447460685429), 2.0 * std::exp(0.5), 1e-9);
+}
+
+}  // namespace
+}  // namespace liq
