@@ -1,8 +1,5 @@
 #include "ensemble/replica_store.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <stdexcept>
 
@@ -38,13 +35,7 @@ long ReplicaStore::remove_partials() const {
 }
 
 void ReplicaStore::put(const std::string& id, const io::ReplicaSpec& spec, const lab::ReplicaResult& r) const {
-  lab::write_replica_file(path(id), spec, r);
-  // The rename is durable only once the directory entry is on disk too.
-  const int fd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) throw std::runtime_error(dir_ + ": cannot open to sync");
-  const int rc = ::fsync(fd);
-  ::close(fd);
-  if (rc != 0) throw std::runtime_error(dir_ + ": fsync failed");
+  lab::write_replica_file(path(id), spec, r);  // durable: io::commit_file
 }
 
 lab::ReplicaResult ReplicaStore::get(const std::string& id) const { return lab::read_replica_file(path(id)); }

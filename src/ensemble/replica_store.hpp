@@ -1,6 +1,6 @@
 #pragma once
 // Durable results: one HDF5 file per finished replica, <dir>/<id>.h5, written to a temporary
-// name, fsync'd, renamed into place and the directory fsync'd (lab/replica_file.cpp), so a
+// name, fsync'd, renamed into place and the directory fsync'd (io/durable_file.hpp), so a
 // SIGKILL at any moment leaves every finished replica whole; a half-written one is only ever a
 // `.partial` file, removed on the next start.
 #include <set>

@@ -1,12 +1,10 @@
 #include "ensemble/study_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <set>
 #include <stdexcept>
 
+#include "io/durable_file.hpp"
 #include "io/hdf5_file.hpp"
 #include "liq/version.hpp"
 
@@ -37,9 +35,8 @@ void write_summary(const io::H5Group& root, const StudyPlan& plan, const StudySu
       pl.push_back(x.liquefied_fraction), ru.push_back(x.ru_peak), pq.push_back(x.peak_q);
       Estimate ce, be;
       if (x.curve >= 0 && s.curves[x.curve].fit.ok) {
-        const auto& f = s.curves[x.curve].fit;
-        ce.value = f.crr15.estimate, ce.lo = f.crr15.lo, ce.hi = f.crr15.hi;
-        be.value = f.b.estimate, be.lo = f.b.lo, be.hi = f.b.hi;
+        ce = estimate_of(s.curves[x.curve].fit.crr15);
+        be = estimate_of(s.curves[x.curve].fit.b);
       }
       crr.push_back(ce), b.push_back(be);
       std::string all;
@@ -99,11 +96,7 @@ void write_summary(const io::H5Group& root, const StudyPlan& plan, const StudySu
       levels.push_back(x.fit.levels), replicas.push_back(x.replicas), ok.push_back(x.fit.ok);
       extrapolated.push_back(x.fit.crr15_extrapolated);
       Estimate ea, eb, ec;
-      if (x.fit.ok) {
-        ea.value = x.fit.a.estimate, ea.lo = x.fit.a.lo, ea.hi = x.fit.a.hi;
-        eb.value = x.fit.b.estimate, eb.lo = x.fit.b.lo, eb.hi = x.fit.b.hi;
-        ec.value = x.fit.crr15.estimate, ec.lo = x.fit.crr15.lo, ec.hi = x.fit.crr15.hi;
-      }
+      if (x.fit.ok) ea = estimate_of(x.fit.a), eb = estimate_of(x.fit.b), ec = estimate_of(x.fit.crr15);
       a.push_back(ea), b.push_back(eb), crr.push_back(ec), sigma.push_back(x.fit.sigma);
     }
     c.write_strings("group", group);
@@ -164,14 +157,6 @@ void write_conditions(const io::H5Group& root, const StudyPlan& plan) {
       for (const auto& x : plan.conditions) col.push_back(x.values[j].second);
       v.write_strings(plan.conditions[0].values[j].first, col);
     }
-}
-
-void fsync_path(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw std::runtime_error(path + ": cannot reopen to sync");
-  const int rc = ::fsync(fd);
-  ::close(fd);
-  if (rc != 0) throw std::runtime_error(path + ": fsync failed");
 }
 
 }  // namespace
@@ -245,8 +230,7 @@ void write_study_file(const std::string& path, const StudyPlan& plan, const Repl
     write_summary(root, plan, summary);
     file.flush();
   }
-  fsync_path(tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot rename into place");
+  io::commit_file(tmp, path);
 }
 
 }  // namespace liq::ensemble

@@ -16,11 +16,7 @@ namespace liq::ensemble {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Estimate from(const stats::Interval& i) {
-  Estimate e;
-  e.value = i.estimate, e.lo = i.lo, e.hi = i.hi;
-  return e;
-}
+Estimate from(const stats::Interval& i) { return estimate_of(i); }
 Estimate exp_of(const Estimate& l) {
   Estimate e;
   e.value = std::exp(l.value), e.lo = std::exp(l.lo), e.hi = std::exp(l.hi);
@@ -155,6 +151,12 @@ bool is_csr_key(const std::string& key) {
 }  // namespace
 
 Estimate::Estimate() : value(kNaN), lo(kNaN), hi(kNaN) {}
+
+Estimate estimate_of(const stats::Interval& i) {
+  Estimate e;
+  e.value = i.estimate, e.lo = i.lo, e.hi = i.hi;
+  return e;
+}
 
 const std::vector<std::string>& life_fields() {
   static const std::vector<std::string> f = {

@@ -22,6 +22,8 @@ struct Estimate {
   Estimate();
 };
 
+Estimate estimate_of(const stats::Interval& i);
+
 inline constexpr double kLifeFractions[5] = {0, 0.25, 0.5, 0.75, 1};
 // The record fields summarised at fixed fractions of life (names as in the replica records).
 const std::vector<std::string>& life_fields();

@@ -1,24 +1,14 @@
 #include "lab/replica_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <stdexcept>
 
+#include "io/durable_file.hpp"
 #include "io/hdf5_file.hpp"
 #include "liq/version.hpp"
 
 namespace liq::lab {
 namespace {
-
-void fsync_path(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw std::runtime_error(path + ": cannot reopen to sync");
-  const int rc = ::fsync(fd);
-  ::close(fd);
-  if (rc != 0) throw std::runtime_error(path + ": fsync failed");
-}
 
 void write_records(const io::H5Group& g, const std::vector<StateRecord>& rows) {
   for (const Field& f : state_fields()) {
@@ -129,8 +119,7 @@ void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, co
     write_records(root.create_group("extrema"), res.extrema);
     file.flush();
   }
-  fsync_path(tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot rename into place");
+  io::commit_file(tmp, path);
 }
 
 ReplicaResult read_replica_file(const std::string& path) {

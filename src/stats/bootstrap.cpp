@@ -14,11 +14,7 @@ Interval bootstrap_mean_interval(const std::vector<double>& x, std::uint64_t see
                                  double level) {
   Interval r;
   r.estimate = mean(x);
-  if (x.size() < 2) {
-    r.lo = -std::numeric_limits<double>::infinity();
-    r.hi = std::numeric_limits<double>::infinity();
-    return r;
-  }
+  if (x.size() < 2) return unbounded(r.estimate);
   Random rng(seed);
   std::vector<double> means(resamples);
   const unsigned long n = x.size();

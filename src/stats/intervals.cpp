@@ -24,14 +24,15 @@ double sample_sd(const std::vector<double>& x) {
 double t_quantile(double level, double df) { return gsl_cdf_tdist_Pinv(0.5 + 0.5 * level, df); }
 double z_quantile(double level) { return gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level); }
 
+Interval unbounded(double estimate) {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {estimate, -inf, inf};
+}
+
 Interval t_interval(const std::vector<double>& x, double level) {
   Interval r;
   r.estimate = mean(x);
-  if (x.size() < 2) {
-    r.lo = -std::numeric_limits<double>::infinity();
-    r.hi = std::numeric_limits<double>::infinity();
-    return r;
-  }
+  if (x.size() < 2) return unbounded(r.estimate);
   const double h = t_quantile(level, double(x.size() - 1)) * sample_sd(x) / std::sqrt(double(x.size()));
   r.lo = r.estimate - h;
   r.hi = r.estimate + h;

@@ -8,6 +8,8 @@ struct Interval {
   double estimate = 0, lo = 0, hi = 0;
 };
 
+// No information on the spread (n < 2): the interval is the whole line.
+Interval unbounded(double estimate);
 // t-interval on the mean of `x` (needs n >= 2; n = 1 gives an infinite interval).
 Interval t_interval(const std::vector<double>& x, double level = 0.95);
 // Two-sided Student t quantile with `df` degrees of freedom: P(|T| <= q) = level.
