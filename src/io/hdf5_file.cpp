@@ -56,8 +56,8 @@ void write_vector(hid_t group, const std::string& where, const std::string& name
                   const std::vector<T>& v, hid_t file_type, hid_t mem_type) {
   H5Handle space = vector_space(v.size());
   H5Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "property list");
-  if (v.size() >= 1024) {
-    // Long series compress well (smooth signals); short ones are not worth a chunk index.
+  if (v.size() >= 16) {
+    // Series compress well (smooth signals); a handful of values is not worth a chunk index.
     const hsize_t chunk[1] = {hsize_t(std::min<std::size_t>(v.size(), 16384))};
     check(H5Pset_chunk(dcpl.id(), 1, chunk), "chunk");
     check(H5Pset_shuffle(dcpl.id()), "shuffle");

@@ -59,7 +59,7 @@ TEST(StudyErrors, InconsistentDesigns) {
                {"sampling.parameters", "at least one parameter"});
   // A key varied two ways.
   expect_error("set:\n  loading.amplitude: 30.0e3\nfactors:\n  loading.amplitude: [30.0e3, 40.0e3]\n", 6,
-               {"factors.loading.amplitude", "also set for every replica"});
+               {"factors.loading.amplitude", "also set under 'set'"});
   // A fixed replica count and a precision target.
   expect_error("packings: 4\nprecision:\n  half_width: 0.2\n", 3, {"packings", "precision target"});
   // Fewer cap than pilots.
