@@ -80,9 +80,21 @@ std::string summary_table(const std::string& path, bool csv) {
     rows.push_back(r);
   }
   std::ostringstream out;
-  if (csv) {
-    for (const auto& r : rows)
-      for (std::size_t j = 0; j < r.size(); ++j) out << csv_field(r[j]) << (j + 1 < r.size() ? "," : "\n");
+  if (csv) {  // one number per column, empty where there is none
+    auto num = [](double x) { return std::isfinite(x) ? g(x, "%.6g") : std::string(); };
+    out << "condition";
+    for (const auto& k : keys) out << "," << csv_field(k);
+    out << ",n,liquefied,censored,failed,N_L,N_L_lo,N_L_hi,estimate,ru_peak,CRR15,CRR15_lo,CRR15_hi,"
+           "CRR15_extrapolated,b,b_lo,b_hi\n";
+    for (std::size_t c = 0; c < n.size(); ++c) {
+      const bool extra = curve[c] >= 0 && curve[c] < long(extrapolated.size()) && extrapolated[curve[c]];
+      out << c + 1;
+      for (const auto& v : vals) out << "," << csv_field(v[c]);
+      out << "," << n[c] << "," << liq[c] << "," << cens[c] << "," << failed[c] << "," << num(NL[c]) << ","
+          << num(NLlo[c]) << "," << num(NLhi[c]) << "," << method[c] << "," << num(ru[c]) << "," << num(crr[c])
+          << "," << num(crrlo[c]) << "," << num(crrhi[c]) << "," << (curve[c] >= 0 ? (extra ? "1" : "0") : "")
+          << "," << num(b[c]) << "," << num(blo[c]) << "," << num(bhi[c]) << "\n";
+    }
     return out.str();
   }
   std::vector<std::size_t> w(rows[0].size(), 0);
