@@ -121,6 +121,7 @@ void add_ensemble_command(CLI::App& app) {
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     int rc = provided < MPI_THREAD_FUNNELED ? 5 : run(*o, rank, size);
     if (rc == 5 && rank == 0) std::fprintf(stderr, "liq ensemble: this MPI cannot host a worker thread\n");
+    ensemble::sleeping_barrier(MPI_COMM_WORLD);  // the others sleep while rank 0 writes
     MPI_Finalize();
     if (rc) throw CLI::RuntimeError(rc);
   });

@@ -335,10 +335,14 @@ EnsembleReport run_ensemble(const StudyPlan& plan, const ReplicaStore& store, MP
     r = schedule(plan, store, comm, size, quiet);
   else
     work(plan, store, comm);
+  sleeping_barrier(comm);
+  return r;
+}
+
+void sleeping_barrier(MPI_Comm comm) {
   MPI_Request rq;
   MPI_Ibarrier(comm, &rq);
   sleep_wait(rq);
-  return r;
 }
 
 std::vector<std::vector<long>> replicas_in_use(const StudyPlan& plan, const ReplicaStore& store) {

@@ -26,6 +26,10 @@ struct EnsembleReport {
 // Collective over comm; the report is meaningful on rank 0.
 EnsembleReport run_ensemble(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, bool quiet);
 
+// A barrier that sleeps between tests (Open MPI's own barrier busy-polls a core): the other
+// ranks wait this way while rank 0 assembles the study file.
+void sleeping_barrier(MPI_Comm comm);
+
 // The replicas each condition uses, in canonical order: [condition][k] -> task index.
 std::vector<std::vector<long>> replicas_in_use(const StudyPlan& plan, const ReplicaStore& store);
 
