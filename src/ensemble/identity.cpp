@@ -19,16 +19,33 @@ std::string num(double x) {
 std::string generation_inputs(const io::ReplicaSpec& spec) {
   const auto& s = spec.specimen;
   const auto& g = spec.material.grading;
-  std::string t = "geometry=" + s.geometry;
-  if (s.geometry == "periodic")
-    t += " particles=" + std::to_string(s.particles);
-  else
-    t += " diameter=" + num(s.diameter) + " height=" + num(s.height);
-  t += " size_scale=" + num(s.size_scale) + " preparation=" + s.preparation + " grading=";
-  if (!g.sieve.empty())
-    for (const auto& [d, p] : g.sieve) t += "[" + num(d) + "," + num(p) + "]";
-  else
-    t += "d10=" + num(g.d10) + ",cu=" + num(g.cu) + ",cc=" + num(g.cc);
+  // Appended piece by piece (GCC 12 misreads "literal" + std::string chains, -Wrestrict).
+  std::string t;
+  auto add = [&t](const char* key, const std::string& value) {
+    t += key;
+    t += value;
+  };
+  add("geometry=", s.geometry);
+  if (s.geometry == "periodic") {
+    add(" particles=", std::to_string(s.particles));
+  } else {
+    add(" diameter=", num(s.diameter));
+    add(" height=", num(s.height));
+  }
+  add(" size_scale=", num(s.size_scale));
+  add(" preparation=", s.preparation);
+  t += " grading=";
+  if (!g.sieve.empty()) {
+    for (const auto& [d, p] : g.sieve) {
+      add("[", num(d));
+      add(",", num(p));
+      t += "]";
+    }
+  } else {
+    add("d10=", num(g.d10));
+    add(",cu=", num(g.cu));
+    add(",cc=", num(g.cc));
+  }
   return t;
 }
 
