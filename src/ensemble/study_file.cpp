@@ -46,12 +46,12 @@ void write_summary(const io::H5Group& root, const StudyPlan& plan, const StudySu
       }
       failures.push_back(all);
     }
-    c.write("n", n);
-    c.write("liquefied", liq);
-    c.write("censored", cens);
-    c.write("failed", failed);
-    c.write("cycle_limit", limit);
-    c.write("curve", curve);
+    c.write("n", n, "count");
+    c.write("liquefied", liq, "count");
+    c.write("censored", cens, "count");
+    c.write("failed", failed, "count");
+    c.write("cycle_limit", limit, "cycles");
+    c.write("curve", curve, "index into /summary/curves (-1: none)");
     c.write_strings("method", method);
     c.write_strings("failures", failures);
     estimate_columns(c, "N_L", NL, "cycles");
@@ -101,10 +101,10 @@ void write_summary(const io::H5Group& root, const StudyPlan& plan, const StudySu
     }
     c.write_strings("group", group);
     c.write_strings("conditions", members);
-    c.write("levels", levels);
-    c.write("replicas", replicas);
-    c.write("fitted", ok);
-    c.write("CRR15_extrapolated", extrapolated);
+    c.write("levels", levels, "count");
+    c.write("replicas", replicas, "count");
+    c.write("fitted", ok, "0/1");
+    c.write("CRR15_extrapolated", extrapolated, "0/1");
     estimate_columns(c, "a", a, "1 (CSR)");
     estimate_columns(c, "b", b, "1");
     estimate_columns(c, "CRR15", crr, "1 (CSR)");
@@ -122,8 +122,8 @@ void write_summary(const io::H5Group& root, const StudyPlan& plan, const StudySu
     e.write_strings("factor", factor);
     e.write_strings("level", level);
     e.write_strings("base", base);
-    e.write("pairs", pairs);
-    e.write("censored_pairs", cens);
+    e.write("pairs", pairs, "count");
+    e.write("censored_pairs", cens, "count");
     estimate_columns(e, "change_lnN", ch, "1 (ln N_L; slope: per unit of the parameter)");
   }
   (void)plan;
@@ -139,8 +139,8 @@ void write_conditions(const io::H5Group& root, const StudyPlan& plan) {
     csr.push_back(x.csr), ratio.push_back(x.static_ratio), Dr.push_back(x.Dr), f.push_back(x.frequency);
     s3.push_back(x.sigma3), amp.push_back(x.amplitude), test.push_back(x.test), wave.push_back(x.waveform);
   }
-  c.write("index", index);
-  c.write("cycle_limit", limit);
+  c.write("index", index, "index");
+  c.write("cycle_limit", limit, "cycles");
   c.write("CSR", csr, "1 (sigma_d / 2 sigma'_3c)");
   c.write("static_ratio", ratio, "1 (q_s / sigma'_3c)");
   c.write("Dr", Dr, "1");
@@ -204,15 +204,15 @@ void write_study_file(const std::string& path, const StudyPlan& plan, const Repl
           status.push_back(r.status), reason.push_back(r.reason), digest.push_back(r.packing_digest);
           liq.push_back(r.liquefied), cens.push_back(r.censored), NL.push_back(r.N_L), ru.push_back(r.ru_peak);
         }
-      t.write("condition", cond);
-      t.write("packing", pack);
+      t.write("condition", cond, "index into /conditions");
+      t.write("packing", pack, "index");
       t.write_strings("id", id);
       t.write_strings("seed", seed);
       t.write_strings("status", status);
       t.write_strings("reason", reason);
       t.write_strings("packing_digest", digest);
-      t.write("liquefied", liq);
-      t.write("censored", cens);
+      t.write("liquefied", liq, "0/1");
+      t.write("censored", cens, "0/1");
       t.write("N_L", NL, "cycles (the limit when censored)");
       t.write("ru_peak", ru, "1");
     }

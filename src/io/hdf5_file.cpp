@@ -149,8 +149,11 @@ void H5Group::write(const std::string& name, const std::vector<double>& values, 
   write_attr(d.id(), path_ + "/" + name, "unit", t.id(), unit.c_str());
 }
 
-void H5Group::write(const std::string& name, const std::vector<long>& values) const {
+void H5Group::write(const std::string& name, const std::vector<long>& values, const std::string& unit) const {
   write_vector(id(), path_, name, values, H5T_STD_I64LE, H5T_NATIVE_LONG);
+  H5Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose, path_ + "/" + name);
+  H5Handle t = string_type(unit.size());
+  write_attr(d.id(), path_ + "/" + name, "unit", t.id(), unit.c_str());
 }
 
 void H5Group::write_text(const std::string& name, const std::string& text) const {

@@ -46,7 +46,7 @@ class H5Group {
 
   // Datasets.
   void write(const std::string& name, const std::vector<double>& values, const std::string& unit) const;
-  void write(const std::string& name, const std::vector<long>& values) const;
+  void write(const std::string& name, const std::vector<long>& values, const std::string& unit) const;
   void write_text(const std::string& name, const std::string& text) const;
   // A column of text (fixed-length strings): a table's names, ids, methods.
   void write_strings(const std::string& name, const std::vector<std::string>& values) const;
