@@ -88,7 +88,7 @@ int run(const EnsembleOptions& o, int rank, int size) {
         ids[c].push_back(id);
       }
     const ensemble::StudySummary summary = ensemble::summarize(plan, results, ids);
-    ensemble::write_study_file(o.output, plan, store, in_use, summary, report, size);
+    ensemble::write_study_file(o.output, plan, store, in_use, results, summary, report, size);
     std::fprintf(stderr,
                  "wrote %s: %ld replicas in use (%ld distinct: %ld reused, %ld computed now, %ld failed), "
                  "%.1f s on %d ranks\n",

@@ -54,7 +54,25 @@ std::string summary_table(const std::string& path, bool csv) {
   std::vector<std::vector<std::string>> vals;
   for (const auto& k : keys) vals.push_back(values.read_strings(k));
 
-  std::vector<std::vector<std::string>> rows;
+  std::ostringstream out;
+  if (csv) {  // one number per column, empty where there is none
+    auto num = [](double x) { return std::isfinite(x) ? g(x, "%.6g") : std::string(); };
+    out << "condition";
+    for (const auto& k : keys) out << "," << csv_field(k);
+    out << ",n,liquefied,censored,failed,N_L,N_L_lo,N_L_hi,estimate,ru_peak,CRR15,CRR15_lo,CRR15_hi,"
+           "CRR15_extrapolated,b,b_lo,b_hi\n";
+    for (std::size_t c = 0; c < n.size(); ++c) {
+      const bool extra = curve[c] >= 0 && curve[c] < long(extrapolated.size()) && extrapolated[curve[c]];
+      out << c + 1;
+      for (const auto& v : vals) out << "," << csv_field(v[c]);
+      out << "," << n[c] << "," << liq[c] << "," << cens[c] << "," << failed[c] << "," << num(NL[c]) << ","
+          << num(NLlo[c]) << "," << num(NLhi[c]) << "," << method[c] << "," << num(ru[c]) << "," << num(crr[c])
+          << "," << num(crrlo[c]) << "," << num(crrhi[c]) << "," << (curve[c] >= 0 ? (extra ? "1" : "0") : "")
+          << "," << num(b[c]) << "," << num(blo[c]) << "," << num(bhi[c]) << "\n";
+    }
+    return out.str();
+  }
+  std::vector<std::vector<std::string>> rows;  // the aligned table
   rows.push_back({"condition"});
   for (const auto& k : keys) rows[0].push_back(k);
   for (const char* h : {"n", "liquefied", "censored", "failed", "N_L [95% CI]", "estimate", "ru_peak",
@@ -78,24 +96,6 @@ std::string summary_table(const std::string& path, bool csv) {
     r.push_back(cr);
     r.push_back(interval(b[c], blo[c], bhi[c]));
     rows.push_back(r);
-  }
-  std::ostringstream out;
-  if (csv) {  // one number per column, empty where there is none
-    auto num = [](double x) { return std::isfinite(x) ? g(x, "%.6g") : std::string(); };
-    out << "condition";
-    for (const auto& k : keys) out << "," << csv_field(k);
-    out << ",n,liquefied,censored,failed,N_L,N_L_lo,N_L_hi,estimate,ru_peak,CRR15,CRR15_lo,CRR15_hi,"
-           "CRR15_extrapolated,b,b_lo,b_hi\n";
-    for (std::size_t c = 0; c < n.size(); ++c) {
-      const bool extra = curve[c] >= 0 && curve[c] < long(extrapolated.size()) && extrapolated[curve[c]];
-      out << c + 1;
-      for (const auto& v : vals) out << "," << csv_field(v[c]);
-      out << "," << n[c] << "," << liq[c] << "," << cens[c] << "," << failed[c] << "," << num(NL[c]) << ","
-          << num(NLlo[c]) << "," << num(NLhi[c]) << "," << method[c] << "," << num(ru[c]) << "," << num(crr[c])
-          << "," << num(crrlo[c]) << "," << num(crrhi[c]) << "," << (curve[c] >= 0 ? (extra ? "1" : "0") : "")
-          << "," << num(b[c]) << "," << num(blo[c]) << "," << num(bhi[c]) << "\n";
-    }
-    return out.str();
   }
   std::vector<std::size_t> w(rows[0].size(), 0);
   for (const auto& r : rows)

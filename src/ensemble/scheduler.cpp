@@ -51,8 +51,7 @@ bool execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTask
 }
 
 struct Outcome {
-  bool ok = true;       // status ok
-  bool stored = true;   // the file exists
+  bool ok = false;  // stored, with status ok
   double seconds = 0;
 };
 
@@ -136,7 +135,6 @@ class Scheduler {
  private:
   void note_finished(const std::string& id, bool stored) {
     Outcome o;
-    o.stored = stored;
     if (stored) {
       try {
         const lab::ReplicaResult r = store_.get(id);
@@ -144,10 +142,8 @@ class Scheduler {
         o.seconds = r.wall_seconds;
         results_[id] = r;
       } catch (const std::exception&) {
-        o.ok = false;
+        // unreadable: counted failed, and the study file says so
       }
-    } else {
-      o.ok = false;
     }
     outcome_[id] = o;
     for (const ReplicaTask& t : plan_.tasks)

@@ -162,7 +162,8 @@ void write_conditions(const io::H5Group& root, const StudyPlan& plan) {
 }  // namespace
 
 void write_study_file(const std::string& path, const StudyPlan& plan, const ReplicaStore& store,
-                      const std::vector<std::vector<long>>& in_use, const StudySummary& summary,
+                      const std::vector<std::vector<long>>& in_use,
+                      const std::vector<std::vector<lab::ReplicaResult>>& results, const StudySummary& summary,
                       const EnsembleReport& report, int ranks) {
   const std::string tmp = path + ".partial";
   {
@@ -189,18 +190,12 @@ void write_study_file(const std::string& path, const StudyPlan& plan, const Repl
       std::vector<long> cond, pack, liq, cens;
       std::vector<std::string> id, seed, status, reason, digest;
       std::vector<double> NL, ru;
-      for (const auto& c : in_use)
-        for (long ti : c) {
-          const ReplicaTask& task = plan.tasks[ti];
+      for (std::size_t c = 0; c < in_use.size(); ++c)
+        for (std::size_t k = 0; k < in_use[c].size(); ++k) {
+          const ReplicaTask& task = plan.tasks[in_use[c][k]];
+          const lab::ReplicaResult& r = results[c][k];
           cond.push_back(task.condition), pack.push_back(task.packing), id.push_back(task.id);
           seed.push_back(std::to_string(task.seed));
-          lab::ReplicaResult r;
-          if (store.has(task.id)) {
-            r = store.get(task.id);
-          } else {
-            r.status = "failed";
-            r.reason = "result could not be stored";
-          }
           status.push_back(r.status), reason.push_back(r.reason), digest.push_back(r.packing_digest);
           liq.push_back(r.liquefied), cens.push_back(r.censored), NL.push_back(r.N_L), ru.push_back(r.ru_peak);
         }

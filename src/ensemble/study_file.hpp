@@ -18,8 +18,10 @@
 
 namespace liq::ensemble {
 
+// results[c][k]: the replica of task in_use[c][k], as loaded for the summary.
 void write_study_file(const std::string& path, const StudyPlan& plan, const ReplicaStore& store,
-                      const std::vector<std::vector<long>>& in_use, const StudySummary& summary,
+                      const std::vector<std::vector<long>>& in_use,
+                      const std::vector<std::vector<lab::ReplicaResult>>& results, const StudySummary& summary,
                       const EnsembleReport& report, int ranks);
 
 }  // namespace liq::ensemble

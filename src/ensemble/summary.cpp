@@ -10,7 +10,6 @@
 #include "stats/hash.hpp"
 #include "stats/intervals.hpp"
 #include "stats/kaplan_meier.hpp"
-#include "stats/random.hpp"
 
 namespace liq::ensemble {
 namespace {
@@ -31,27 +30,19 @@ double censored_mu(const std::vector<double>& y, const std::vector<bool>& c, dou
   return f.beta[0];
 }
 
-// Percentile bootstrap of the censored MLE's mu, resampling replicas.
+// Percentile bootstrap of the censored MLE's mu, resampling replicas (1000 refits).
 Estimate bootstrap_censored(const std::vector<double>& y, const std::vector<bool>& c, std::uint64_t seed) {
-  stats::Random rng(seed);
-  std::vector<double> mus;
-  const int B = 1000;
-  const unsigned long n = y.size();
-  for (int b = 0; b < B; ++b) {
-    std::vector<double> yy(n);
-    std::vector<bool> cc(n);
-    for (unsigned long k = 0; k < n; ++k) {
-      const unsigned long j = gsl_rng_uniform_int(rng.get(), n);
-      yy[k] = y[j], cc[k] = c[j];
-    }
-    const double mu = censored_mu(yy, cc);
-    if (std::isfinite(mu)) mus.push_back(mu);
-  }
+  const stats::Interval i = stats::bootstrap_interval(
+      y.size(),
+      [&](const std::vector<std::size_t>& idx) {
+        std::vector<double> yy;
+        std::vector<bool> cc;
+        for (std::size_t j : idx) yy.push_back(y[j]), cc.push_back(c[j]);
+        return censored_mu(yy, cc);
+      },
+      seed, 1000);
   Estimate e;
-  if (mus.size() < 0.9 * B) return e;  // too many resamples without an estimate
-  std::sort(mus.begin(), mus.end());
-  e.lo = std::exp(mus[std::size_t(0.025 * double(mus.size()))]);
-  e.hi = std::exp(mus[std::min(mus.size() - 1, std::size_t(0.975 * double(mus.size())))]);
+  e.lo = std::exp(i.lo), e.hi = std::exp(i.hi);
   return e;
 }
 
