@@ -21,11 +21,8 @@ liq_test_dir(integration)
 # The long lab tests start first, so that -j2 overlaps them with the short ones (ctest's own
 # cost data exists only after a first run).
 set_tests_properties(physics/undrained_elastic_test PROPERTIES COST 1000 TIMEOUT 2400)
-# Open (issue 3, acceptance 2, cylinder half): at an affordable size (D/d50 = 12, 3.8k
-# spheres, 13 min) the single measurement sphere 3 d50 from the walls scatters ~0.1 in Dr and
-# one seed of five ends 0.07 off. Listed as disabled so that it shows in every run; run it
-# with build/tests/physics_consolidation_cylinder_test.
-set_tests_properties(physics/consolidation_cylinder_test PROPERTIES DISABLED TRUE TIMEOUT 2400)
+# The cylinder's density limits (7 preparations of 3.8k spheres) and 5 seeds: ~10 min.
+set_tests_properties(physics/consolidation_cylinder_test PROPERTIES COST 900 TIMEOUT 2400)
 set_tests_properties(physics/loading_rate_test physics/trends_test PROPERTIES COST 300)
 # MPI: every ensemble run is `mpirun -np 1..3` of the built liq, started by the test itself.
 set_tests_properties(integration/ensemble_test PROPERTIES COST 500 TIMEOUT 2400 DEPENDS integration/quick_cyclic_test)

@@ -26,7 +26,7 @@ void consolidate(LabContext& c) {
   c.result.sigma3c = s3;
   // The density the test starts from is the consolidated one (the material's friction is back).
   auto& r = c.result;
-  r.e_reached = measured_void_ratio(c.cell, c.spheres());
+  r.e_reached = measured_void_ratio(c.cell, c.d50);
   if (r.e_max_dem > r.e_min_dem) r.Dr_reached = (r.e_max_dem - r.e_reached) / (r.e_max_dem - r.e_min_dem);
 }
 

@@ -16,7 +16,7 @@
 namespace liq::lab {
 namespace {
 namespace fs = std::filesystem;
-constexpr const char* kProtocol = "density-limits v1: RSA 0.30, isotropic servo, 1% / 1e-3";
+constexpr const char* kProtocol = "density-limits v2: RSA 0.30, isotropic servo, 1% / 1e-3, cylinder core 3 d50 in";
 constexpr std::uint64_t kReferenceSeed = 0x5eedULL;
 const double kMu[] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 1.0};
 
@@ -35,7 +35,6 @@ std::string key_of(const io::MaterialSpec& m, const io::SpecimenSpec& s, double 
   for (const auto& [d, p] : m.grading.sieve) f.add(d).add(p);
   f.add(m.grading.d10).add(m.grading.cu).add(m.grading.cc).add(s.size_scale);
   f.add(s.geometry).add(s.particles).add(s.diameter).add(s.height).add(sigma3);
-  f.add(s.measurement_spheres);
   return f.hex();
 }
 }  // namespace

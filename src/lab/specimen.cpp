@@ -41,8 +41,8 @@ std::vector<measure::MeasurementSphere> measurement_spheres(const TriaxialCell& 
     return out;
   }
   // Cylinder: spheres on the axis, at least 3 d50 from the lateral wall and the plates, as
-  // large as that allows (they may overlap): small spheres hold few particles and their
-  // porosity is too noisy to set a relative density with.
+  // large as that allows (they may overlap). Dr comes from the core cylinder instead: at
+  // D/d50 = 12 one sphere's void ratio scatters 1.6-3x more between packings than the core's.
   const auto& w = s.walls();
   const auto& cyl = std::get<dem::CylinderWall>(w[2].shape);
   const double z0 = std::get<dem::PlaneWall>(w[0].shape).point.z();
@@ -115,14 +115,22 @@ long particle_count(const io::MaterialSpec& m, const io::SpecimenSpec& s, double
   return std::max(50L, long(std::lround(v / (1 + e_target) / grading.mean_volume())));
 }
 
-double measured_void_ratio(const TriaxialCell& cell,
-                           const std::vector<measure::MeasurementSphere>& spheres) {
+measure::MeasurementCylinder core_cylinder(const TriaxialCell& cell, double d50) {
+  const auto& w = cell.system().walls();
+  const auto& cyl = std::get<dem::CylinderWall>(w[2].shape);
+  const double z0 = std::get<dem::PlaneWall>(w[0].shape).point.z();
+  measure::MeasurementCylinder m{cyl.centre, cyl.radius - 3 * d50, z0 + 3 * d50,
+                                 z0 + cell.height() - 3 * d50};
+  if (m.radius < d50 || m.z_hi - m.z_lo < 2 * d50)
+    throw std::runtime_error("specimen too small for a core 3 d50 from the walls");
+  return m;
+}
+
+double measured_void_ratio(const TriaxialCell& cell, double d50) {
   const auto& s = cell.system();
   const auto contacts = measure::current_contacts(s);
   if (s.cell()) return measure::void_ratio(1.0 - measure::solid_volume(s, contacts) / cell.volume());
-  double n = 0;
-  for (const auto& m : spheres) n += measure::sphere_porosity(s, contacts, m) / double(spheres.size());
-  return measure::void_ratio(n);
+  return measure::void_ratio(measure::cylinder_porosity(s, contacts, core_cylinder(cell, d50)));
 }
 
 long hold_until_equilibrium(TriaxialCell& cell, Servo& servo, AxisControl axial,
@@ -173,7 +181,7 @@ Specimen prepare_by_friction(const io::MaterialSpec& m, const io::SpecimenSpec& 
                                      AxisControl::stress(sigma3), 0.01, kMaxPrepSteps,
                                      &out.equilibrium);
   out.spheres = measurement_spheres(*b.cell, spec.measurement_spheres, out.d50);
-  out.void_ratio = measured_void_ratio(*b.cell, out.spheres);
+  out.void_ratio = measured_void_ratio(*b.cell, out.d50);
   b.cell->system().set_contact_models(with_friction(m.contact, material_mu(m)),
                                       dem::make_contact_model(m.wall_contact));
   out.cell = std::move(b.cell);
@@ -216,7 +224,7 @@ Specimen prepare_by_radius_expansion(const io::MaterialSpec& m, const io::Specim
                                              AxisControl::stress(sigma3), 0.01, kMaxPrepSteps,
                                              &out.equilibrium);
   out.spheres = measurement_spheres(*b.cell, spec.measurement_spheres, out.d50);
-  out.void_ratio = measured_void_ratio(*b.cell, out.spheres);
+  out.void_ratio = measured_void_ratio(*b.cell, out.d50);
   out.cell = std::move(b.cell);
   return out;
 }

@@ -51,10 +51,12 @@ Specimen prepare_by_radius_expansion(const io::MaterialSpec& m, const io::Specim
 std::vector<measure::MeasurementSphere> measurement_spheres(const TriaxialCell& cell, long n,
                                                             double d50);
 
-// Void ratio now: periodic, the whole cell; cylinder, the measurement spheres (>= 3 d50 from
-// the walls).
-double measured_void_ratio(const TriaxialCell& cell,
-                           const std::vector<measure::MeasurementSphere>& spheres);
+// A cylinder specimen's measurement region: the core at least 3 d50 from the plates and the
+// lateral wall (DESIGN.md section 4), the largest region the wall-free porosity can come from.
+measure::MeasurementCylinder core_cylinder(const TriaxialCell& cell, double d50);
+
+// Void ratio now: periodic, the whole cell; cylinder, the core cylinder.
+double measured_void_ratio(const TriaxialCell& cell, double d50);
 
 // Holds the given stresses (servo) until the stress error is below `tolerance` and the
 // unbalanced-force ratio below 1e-3 for 500 steps; returns the steps taken.

@@ -7,10 +7,11 @@ namespace {
 
 TEST(Consolidation, CylinderReachesStressAndDensity) {
   // As short as it is wide and at a coarser size scale to keep the test short (~3.8k
-  // spheres): D/d50 = 12, so the measurement sphere 3 d50 from every wall has a radius of
-  // 3 d50. Its porosity alone scatters by ~0.1 in Dr from one packing to the next (seen in the
-  // preparation attempts), which is why the preparation corrects its friction per seed;
-  // paper-scale cylinders (D/d50 = 14, H/d50 = 28) measure in five overlapping spheres of 4 d50.
+  // spheres): D/d50 = 12, so the core 3 d50 inside every wall is 3 d50 in radius and 6 d50
+  // high (~200 particles). Its void ratio still scatters by ~0.05 in Dr (sd) between packings
+  // at one preparation friction, which is why the preparation corrects its friction per seed.
+  // H = D is the most core per particle at this cost (core volume ~ (D/2 - 3)^2 (H - 6) for
+  // D^2 H particles); the paper's 70 x 140 mm cylinder at D/d50 = 14 has a core 4 d50 by 22 d50.
   check_seeds("table2/1.yaml", {"specimen.diameter=0.070", "specimen.height=0.070", "specimen.size_scale=41"});
 }
 

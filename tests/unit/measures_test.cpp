@@ -103,6 +103,50 @@ TEST(Measures, MeasurementSpherePorosity) {
   EXPECT_NEAR(measure::sphere_porosity(s, contacts, {Vec3::Zero(), R}), expected, 1e-12);
 }
 
+// Parts of spheres inside a finite cylinder (a cylinder specimen's core), each against a closed
+// form: wholly inside; centred on the bottom plane (half); on the axis and wider than the
+// cylinder (the cylinder part plus two caps: with h = sqrt(r^2 - R^2),
+// V = 2 pi R^2 h + 2 pi (r - h)^2 (2r + h)/3); Viviani's solid (a cylinder of radius r/2 whose
+// surface passes through the sphere's centre: V = (2/9)(3 pi - 4) r^3). The crossing cases come
+// from a quadrature asked for 1e-10 relative error, so 1e-9 of the sphere's volume.
+TEST(Measures, SphereInsideCylinder) {
+  const double pi = std::numbers::pi, r = kR, whole = 4.0 / 3.0 * pi * r * r * r;
+  const Vec3 axis(1e-3, -2e-3, 0);
+  const measure::MeasurementCylinder core{axis, 4 * r, 0.0, 10 * r};
+  EXPECT_NEAR(measure::sphere_cylinder_volume(axis + Vec3(r, r, 5 * r), r, core), whole, 1e-12 * whole);
+  EXPECT_NEAR(measure::sphere_cylinder_volume(axis + Vec3(-r, 0, 0), r, core), whole / 2, 1e-12 * whole);
+  EXPECT_EQ(measure::sphere_cylinder_volume(axis + Vec3(5.01 * r, 0, 5 * r), r, core), 0.0);
+
+  const measure::MeasurementCylinder thin{axis, 0.6 * r, -5 * r, 5 * r};
+  const double h = std::sqrt(r * r - 0.36 * r * r);
+  const double bead = 2 * pi * 0.36 * r * r * h + 2 * pi * (r - h) * (r - h) * (2 * r + h) / 3;
+  EXPECT_NEAR(measure::sphere_cylinder_volume(axis + Vec3(0, 0, 0.3 * r), r, thin), bead, 1e-9 * whole);
+
+  const measure::MeasurementCylinder viviani{axis, r / 2, -2 * r, 2 * r};
+  const double v = 2.0 / 9.0 * (3 * pi - 4) * r * r * r;
+  for (const Vec3& c : {Vec3(r / 2, 0, 0), Vec3(0, -r / 2, 0), Vec3(-0.3 * r, 0.4 * r, 0)})
+    EXPECT_NEAR(measure::sphere_cylinder_volume(axis + c, r, viviani), v, 1e-9 * whole) << c.transpose();
+}
+
+// Porosity of a core cylinder (radius 4r, height 8r) holding one whole sphere, an overlapping
+// pair whose contact disc is inside (their lens counted once) and a sphere centred on the bottom
+// plane (half inside).
+TEST(Measures, CoreCylinderPorosity) {
+  const double pi = std::numbers::pi, r = kR, whole = 4.0 / 3.0 * pi * r * r * r, d = 1.9 * r;
+  dem::System s(linear_model({}), linear_model({}));
+  s.add_particle(Vec3(-2 * r, 0, 4 * r), r, 2640);
+  s.add_particle(Vec3(2 * r, 0, 5 * r), r, 2640);
+  s.add_particle(Vec3(2 * r, 0, 5 * r - d), r, 2640);
+  s.add_particle(Vec3::Zero(), r, 2640);
+  s.compute_forces();
+  const auto contacts = measure::current_contacts(s);
+  ASSERT_EQ(contacts.size(), 1u);
+  const double lens = pi * (2 * r - d) * (2 * r - d) * (d + 4 * r) / 12;
+  const measure::MeasurementCylinder core{Vec3::Zero(), 4 * r, 0.0, 8 * r};
+  const double expected = 1 - (3 * whole - lens + whole / 2) / (pi * 16 * r * r * 8 * r);
+  EXPECT_NEAR(measure::cylinder_porosity(s, contacts, core), expected, 1e-12);
+}
+
 // Contact normals sampled from E(n) = (1/4pi)(1 + (a/2)(3cos^2 theta - 1)), a = 0.3, about z:
 // a_c returns a (DESIGN.md section 4). 400,000 normals: the sampling error of a_c is ~0.002,
 // so +-0.01 (the bound) is five standard errors; lambda_1 - lambda_3 = a/5.
