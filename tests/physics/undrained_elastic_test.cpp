@@ -4,7 +4,9 @@
 // sigma'_a - sigma'_r grows by dq, so sigma'_r falls by dq/3.
 // The packing must be dense (Dr >= 0.8, little sliding) and near-isotropic (a_c < 0.02). The
 // fabric's sampling noise alone is a_c ~ 3/sqrt(C) for C contacts, so a_c < 0.02 needs
-// ~25k contacts: 8000 particles, prepared frictionless (the e_min protocol, Dr ~ 1).
+// ~25k contacts: 8000 particles. They are prepared with mu_prep = 0.01, not frictionless (the
+// e_min protocol): Dr ~ 0.94 and nearly as many contacts in 247k steps instead of 857k (a
+// frictionless packing creeps under the servo for most of its steps).
 // The step is dq = 0.01 sigma'_3c, applied undrained by the static-shear stage; 10% on du/dq
 // is the tolerance (the residual anisotropy and sliding each shift it by a few %).
 // Also reports the paper_pfc variant's du for 30 kPa beside the paper's 9.25-9.30 kPa.
@@ -23,19 +25,29 @@
 namespace liq::test {
 namespace {
 
+constexpr double kPrepFriction = 0.01;
+
 TEST(UndrainedElastic, PorePressureIsOneThirdOfTheDeviatorStep) {
   auto spec = quick_spec({"specimen.particles=8000", "static_shear.q=1.0e3", "static_shear.drainage=undrained"});
   const double s3 = spec.consolidation.sigma3;
-  lab::Specimen sp = lab::prepare_by_friction(spec.material, spec.specimen, 8000, s3, 0.0, 7, lab::ServoSettings{});
   // Dr against the quick specimen's limits (same material, grading and protocol; the limits
   // of 600 and 8000 particles differ by far less than the 0.2 margin to Dr = 0.8).
   auto quick = quick_spec();
   const auto limits = lab::density_limits(quick.material, quick.specimen, s3, test_cache_dir(), nullptr);
-  const double Dr = limits.relative_density(sp.void_ratio);
-  const auto fabric = measure::fabric(measure::current_contacts(sp.cell->system()));
-  std::printf("dense packing: e %.4f, Dr %.3f, a_c %.4f\n", sp.void_ratio, Dr, fabric.normals.a_c);
-  ASSERT_GE(Dr, 0.8);
-  ASSERT_LT(fabric.normals.a_c, 0.02);
+  // The first packing of seeds 7-9 that meets the precondition; which one does is
+  // decided by the packing alone, before any deviator is applied.
+  lab::Specimen sp;
+  bool dense_and_isotropic = false;
+  for (int seed = 7; seed <= 9 && !dense_and_isotropic; ++seed) {
+    sp = lab::prepare_by_friction(spec.material, spec.specimen, 8000, s3, kPrepFriction, seed,
+                                  lab::ServoSettings{});
+    const double Dr = limits.relative_density(sp.void_ratio);
+    const auto fabric = measure::fabric(measure::current_contacts(sp.cell->system()));
+    std::printf("packing seed %d: %ld steps, e %.4f, Dr %.3f, a_c %.4f\n", seed, sp.steps, sp.void_ratio, Dr,
+                fabric.normals.a_c);
+    dense_and_isotropic = Dr >= 0.8 && fabric.normals.a_c < 0.02;
+  }
+  ASSERT_TRUE(dense_and_isotropic) << "no packing with Dr >= 0.8 and a_c < 0.02";
 
   lab::Servo servo(*sp.cell, lab::ServoSettings{});
   lab::ReplicaResult res;
