@@ -36,8 +36,10 @@ class StderrProgress : public lab::Progress {
     if (quiet_) return;
     if (!tty_ && elapsed - last_ < 10) return;
     last_ = elapsed;
-    std::fprintf(stderr, "%s%s cycle %.2f  ru %.3f  eps_a %.4f  elapsed %.0f s  to finish <= %.0f s%s",
-                 tty_ ? "\r" : "", stage.c_str(), cycle, ru, eps_a, elapsed, remaining,
+    char finish[48] = "to finish: no estimate yet";
+    if (remaining >= 0) std::snprintf(finish, sizeof finish, "to finish <= %.0f s", remaining);
+    std::fprintf(stderr, "%s%s cycle %.2f  ru %.3f  eps_a %.4f  elapsed %.0f s  %s%s",
+                 tty_ ? "\r" : "", stage.c_str(), cycle, ru, eps_a, elapsed, finish,
                  tty_ ? "   " : "\n");
     open_ = tty_;
   }

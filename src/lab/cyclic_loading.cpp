@@ -95,8 +95,8 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
     res.inertial_max = std::max(res.inertial_max, i_smooth);
     phase += two_pi * dt / ts.T_sim * clock;
     if (step % 2000 == 0) {
-      const double done = std::max(cycle, 1e-9);
-      c.progress.tick("cyclic", cycle, ru, eps_a, elapsed(), elapsed() / done * (double(L.cycles) - cycle));
+      const double remaining = cycle > 0.05 ? elapsed() / cycle * (double(L.cycles) - cycle) : -1.0;
+      c.progress.tick("cyclic", cycle, ru, eps_a, elapsed(), remaining);
     }
   }
   res.cycles_run = phase / two_pi;

@@ -64,7 +64,7 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
     if (step % 2000 == 0) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       c.progress.tick("monotonic", 0, (s3c - st.radial) / s3c, eps_a, el,
-                      eps_a > 0 ? el / eps_a * (target - eps_a) : 0);
+                      eps_a > 0.01 * target ? el / eps_a * (target - eps_a) : -1.0);
     }
   }
   res.initial_modulus = sxx > 0 ? sxy / sxx : 0;

@@ -55,7 +55,8 @@ struct ReplicaResult {
   std::vector<StateRecord> extrema;  // at every peak and trough
 };
 
-// Receives what a long run has to say: information lines before loading and a progress tick.
+// Receives what a long run has to say: information lines before loading and a progress tick
+// (remaining_s < 0: no estimate yet, the stage has not progressed enough to give a rate).
 class Progress {
  public:
   virtual ~Progress() = default;
