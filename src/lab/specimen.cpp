@@ -40,22 +40,28 @@ std::vector<measure::MeasurementSphere> measurement_spheres(const TriaxialCell& 
     }
     return out;
   }
-  // Cylinder: spheres on the axis, at least 3 d50 from the lateral wall and the plates, as
-  // large as that allows (they may overlap). Dr comes from the core cylinder instead: at
+  // Cylinder: spheres on the axis inside the core (at least 3 d50 from the lateral wall and the
+  // plates), as large as it allows (they may overlap). Dr comes from the whole core instead: at
   // D/d50 = 12 one sphere's void ratio scatters 1.6-3x more between packings than the core's.
-  const auto& w = s.walls();
-  const auto& cyl = std::get<dem::CylinderWall>(w[2].shape);
-  const double z0 = std::get<dem::PlaneWall>(w[0].shape).point.z();
-  const double H = cell.height();
-  const double R = std::min(cyl.radius - 3 * d50, 0.5 * (H - 6 * d50));
-  if (R < d50)
-    throw std::runtime_error("specimen too small for measurement spheres 3 d50 from the walls");
-  const double span = H - 6 * d50 - 2 * R;
+  const auto core = core_cylinder(cell, d50);
+  const double h = core.z_hi - core.z_lo;
+  const double R = std::min(core.radius, 0.5 * h), span = h - 2 * R;
   for (long k = 0; k < n; ++k) {
-    const double z = z0 + 3 * d50 + R + (n > 1 ? span * double(k) / double(n - 1) : 0.5 * span);
-    out.push_back({Vec3(cyl.centre.x(), cyl.centre.y(), z), R});
+    const double z = core.z_lo + R + (n > 1 ? span * double(k) / double(n - 1) : 0.5 * span);
+    out.push_back({Vec3(core.axis.x(), core.axis.y(), z), R});
   }
   return out;
+}
+
+measure::MeasurementCylinder core_cylinder(const TriaxialCell& cell, double d50) {
+  const auto& w = cell.system().walls();
+  const auto& cyl = std::get<dem::CylinderWall>(w[2].shape);
+  const double z0 = std::get<dem::PlaneWall>(w[0].shape).point.z();
+  measure::MeasurementCylinder m{cyl.centre, cyl.radius - 3 * d50, z0 + 3 * d50,
+                                 z0 + cell.height() - 3 * d50};
+  if (m.radius < d50 || m.z_hi - m.z_lo < 2 * d50)
+    throw std::runtime_error("specimen too small for a core (and measurement spheres) 3 d50 from the walls");
+  return m;
 }
 
 namespace {
@@ -113,17 +119,6 @@ long particle_count(const io::MaterialSpec& m, const io::SpecimenSpec& s, double
   const GradingCurve grading(m.grading, s.size_scale);
   const double v = std::numbers::pi * 0.25 * s.diameter * s.diameter * s.height;
   return std::max(50L, long(std::lround(v / (1 + e_target) / grading.mean_volume())));
-}
-
-measure::MeasurementCylinder core_cylinder(const TriaxialCell& cell, double d50) {
-  const auto& w = cell.system().walls();
-  const auto& cyl = std::get<dem::CylinderWall>(w[2].shape);
-  const double z0 = std::get<dem::PlaneWall>(w[0].shape).point.z();
-  measure::MeasurementCylinder m{cyl.centre, cyl.radius - 3 * d50, z0 + 3 * d50,
-                                 z0 + cell.height() - 3 * d50};
-  if (m.radius < d50 || m.z_hi - m.z_lo < 2 * d50)
-    throw std::runtime_error("specimen too small for a core 3 d50 from the walls");
-  return m;
 }
 
 double measured_void_ratio(const TriaxialCell& cell, double d50) {
