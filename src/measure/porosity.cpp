@@ -34,6 +34,7 @@ struct Workspace {
   gsl_integration_cquad_workspace* w;
   Workspace() : w(gsl_integration_cquad_workspace_alloc(100)) {
     if (!w) throw std::bad_alloc();
+    gsl_set_error_handler_off();  // a failed integral is reported by its status, not an abort
   }
   ~Workspace() { gsl_integration_cquad_workspace_free(w); }
   Workspace(const Workspace&) = delete;
@@ -72,7 +73,6 @@ double sphere_cylinder_volume(const dem::Vec3& c, double r, const MeasurementCyl
   std::sort(cuts.begin(), cuts.end());
   Slices slices{c.z(), r, d, m.radius};
   gsl_function f{&slice_area, &slices};
-  gsl_set_error_handler_off();  // a failed integral is reported by its status, not an abort
   double v = 0;
   for (std::size_t k = 1; k < cuts.size(); ++k) {
     double piece = 0, err = 0;
