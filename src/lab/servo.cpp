@@ -12,7 +12,7 @@ void Servo::refresh() {
 
 double Servo::rate_for(const AxisControl& c, double sigma, double k) const {
   const double dt = cell_.system().dt();
-  const double cap = s_.max_strain_per_step / dt;
+  const double cap = this->cap();
   if (c.mode == AxisControl::Mode::rate) return c.value;
   // Too much stress: the boundary backs off (negative compression rate), and vice versa.
   const double r = k > 0 ? s_.alpha * (c.value - sigma) / (k * dt) : (c.value > sigma ? cap : -cap);
@@ -29,9 +29,12 @@ void Servo::apply(const Stresses& now, AxisControl axial, AxisControl lateral) {
     cell_.set_rates(axial_rate_, rate_for(lateral, now.radial, k_[0]));
 }
 
-void Servo::apply_undrained(const Stresses& now, AxisControl axial, double volume0) {
+void Servo::apply_undrained(const Stresses& now, AxisControl axial, double volume0,
+                            ServoIntegral* integral) {
   refresh();
   axial_rate_ = rate_for(axial, now.axial, k_[2]);
+  if (integral && axial.mode == AxisControl::Mode::stress)
+    axial_rate_ = integral->rate(axial_rate_, cap(), now.q(), cell_.height(), k_[2]);
   cell_.set_constant_volume_rates(axial_rate_, volume0);
 }
 

@@ -6,6 +6,7 @@
 // K the boundary stiffness dsigma/deps from the current contacts (for a wall, K = kn Nc
 // H/(2A): PFC's G = alpha A/(kn Nc dt)), so that a step removes the fraction alpha of the error.
 // Rates are capped at max_strain_per_step/dt: a wall with no contacts cannot rush ahead.
+#include "lab/servo_integral.hpp"
 #include "lab/triaxial_cell.hpp"
 
 namespace liq::lab {
@@ -29,12 +30,16 @@ class Servo {
   Servo(TriaxialCell& cell, ServoSettings settings) : cell_(cell), s_(settings) {}
   // Sets the cell's rates for the coming step from the stresses of the last force evaluation.
   void apply(const Stresses& now, AxisControl axial, AxisControl lateral);
-  // Constant volume: axial servo (stress or rate), lateral follows to keep volume0.
-  void apply_undrained(const Stresses& now, AxisControl axial, double volume0);
+  // Constant volume: axial servo (stress or rate), lateral follows to keep volume0. With an
+  // integral, a stress-controlled axis gets its integral action too (servo_integral.hpp).
+  void apply_undrained(const Stresses& now, AxisControl axial, double volume0,
+                       ServoIntegral* integral = nullptr);
   double axial_rate() const { return axial_rate_; }  // last applied, 1/s
+  const ServoSettings& settings() const { return s_; }
 
  private:
   double rate_for(const AxisControl& c, double sigma, double stiffness) const;
+  double cap() const { return s_.max_strain_per_step / cell_.system().dt(); }  // 1/s
   void refresh();
 
   TriaxialCell& cell_;
