@@ -24,5 +24,7 @@ set_tests_properties(physics/undrained_elastic_test PROPERTIES COST 1000 TIMEOUT
 # The cylinder's density limits (7 preparations of 3.8k spheres) and 5 seeds: ~10 min.
 set_tests_properties(physics/consolidation_cylinder_test PROPERTIES COST 900 TIMEOUT 2400)
 set_tests_properties(physics/loading_rate_test physics/trends_test PROPERTIES COST 300)
+# The same cylinder as the consolidation test: after it, its density limits are in the cache.
+set_tests_properties(physics/loading_fidelity_test PROPERTIES COST 100 DEPENDS physics/consolidation_cylinder_test)
 # MPI: every ensemble run is `mpirun -np 1..3` of the built liq, started by the test itself.
 set_tests_properties(integration/ensemble_test PROPERTIES COST 500 TIMEOUT 2400 DEPENDS integration/quick_cyclic_test)

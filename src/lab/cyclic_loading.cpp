@@ -1,9 +1,10 @@
 // Cyclic undrained loading at constant volume (paper 2.2-2.3, 3.2; DESIGN.md section 4).
 // Each step: forces -> the state at t (stresses, strain, ru; criteria; records) -> the axial
 // servo aims at sigma_r + q_target(phase) with the lateral boundary holding the volume exactly
-// -> advance -> the waveform clock moves the phase on by 2 pi dt/T_sim, slowed when the
-// inertial number (smoothed over ~100 steps) exceeds its bound; the walls are never capped, so
-// the target q is always delivered.
+// (with integral action, servo_integral.hpp: a specimen straining under a held or slowly moving
+// target still gets its q) -> advance -> the waveform clock moves the phase on by
+// 2 pi dt/T_sim, slowed when the inertial number (smoothed over ~100 steps) exceeds its bound;
+// the walls are never capped, so the target q is always delivered.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -31,6 +32,7 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
   const double two_pi = 2 * std::numbers::pi;
   const double bound = c.spec.time_scaling.inertial_bound;
   Snapshots snaps(c.spec.output, sys);
+  ServoIntegral integral(ts.modulus, c.servo.settings().alpha, sys.dt(), ts.T1);
 
   double phase = 0, sim_time = 0, next_record = 0, i_smooth = 0, clock = 1;
   double q_prev = wave.q(0), slope_prev = 0;
@@ -85,7 +87,7 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
       break;
     }
 
-    c.servo.apply_undrained(st, AxisControl::stress(st.radial + q_target), v0);
+    c.servo.apply_undrained(st, AxisControl::stress(st.radial + q_target), v0, &integral);
     const double dt = sys.dt();
     sys.advance();
     sim_time += dt;

@@ -94,7 +94,8 @@ TEST(QuickCyclic, FileHoldsConfigResolvedSeriesWithUnits) {
     EXPECT_EQ(series.dataset_unit(fld.name), fld.unit) << fld.name;
   }
   EXPECT_GT(r.result.series.size(), 20u);
-  EXPECT_GT(r.result.extrema.size(), 4u);
+  // Every peak and trough passed (at cycle 0.25, 0.75, ...) is in the file.
+  EXPECT_EQ(r.result.extrema.size(), std::size_t(std::floor((r.result.cycles_run - 0.25) / 0.5)) + 1);
 }
 
 // Acceptance 3: the constant-volume boundary keeps |eps_v| < 1e-5 throughout (every step, as
