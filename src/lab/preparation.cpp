@@ -22,6 +22,10 @@ void log_line(const std::string& s) {
 // when Dr is within kDrTolerance or after kAttempts preparations; the closest is kept.
 constexpr double kDrTolerance = 0.015;
 constexpr int kAttempts = 5;
+// A cylinder's Dr comes from its core (3 d50 inside every wall). With several hundred particle
+// centres there (D/d50 = 12) the core's Dr scatters by ~0.05 (sd) between packings at one
+// friction; at D/d50 = 8 (26 centres) its reference table is not even monotone in friction.
+constexpr long kCoreParticlesMin = 100;
 
 Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec& sp, long n,
                                double s3, const DensityLimits& limits, double e_target,
@@ -90,6 +94,14 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
   res.mu_prep = specimen.mu_prep;
   res.e_reached = specimen.void_ratio;
   res.Dr_reached = limits.relative_density(specimen.void_ratio);
+  if (sp.geometry == "cylinder")
+    if (const long n = core_particles(*specimen.cell, specimen.d50); n < kCoreParticlesMin)
+      progress.info("warning: the core that sets this cylinder's Dr (3 d50 inside the walls) holds " +
+                    std::to_string(n) + " particles (D/d50 = " +
+                    std::to_string(int(std::lround(sp.diameter / specimen.d50))) + "); below " +
+                    std::to_string(kCoreParticlesMin) +
+                    " its void ratio scatters too widely between packings for Dr to mean much: "
+                    "lower specimen.size_scale");
   res.stages.push_back({"preparation", specimen.steps, specimen.equilibrium});
   return specimen;
 }

@@ -64,6 +64,14 @@ measure::MeasurementCylinder core_cylinder(const TriaxialCell& cell, double d50)
   return m;
 }
 
+long core_particles(const TriaxialCell& cell, double d50) {
+  const auto core = core_cylinder(cell, d50);
+  const auto& p = cell.system().particles();
+  long n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) n += core.contains(p.position(i));
+  return n;
+}
+
 namespace {
 struct Built {
   std::unique_ptr<TriaxialCell> cell;

@@ -55,6 +55,9 @@ std::vector<measure::MeasurementSphere> measurement_spheres(const TriaxialCell& 
 // lateral wall (DESIGN.md section 4), the largest region the wall-free porosity can come from.
 measure::MeasurementCylinder core_cylinder(const TriaxialCell& cell, double d50);
 
+// Particles whose centre lies in the core cylinder: the sample its void ratio (and Dr) comes from.
+long core_particles(const TriaxialCell& cell, double d50);
+
 // Void ratio now: periodic, the whole cell; cylinder, the core cylinder.
 double measured_void_ratio(const TriaxialCell& cell, double d50);
 

@@ -142,9 +142,7 @@ double cylinder_porosity(const dem::System& s, const std::vector<Contact>& conta
     inside += sphere_cylinder_volume(p.position(i), p.radius(i), m, ws);
   for (const auto& c : contacts) {
     if (c.j < 0) continue;
-    const dem::Vec3 x = contact_point(p, c);
-    if (x.z() > m.z_lo && x.z() < m.z_hi &&
-        std::hypot(x.x() - m.axis.x(), x.y() - m.axis.y()) < m.radius)
+    if (m.contains(contact_point(p, c)))
       inside -= lens_volume(p.radius(c.i), p.radius(std::size_t(c.j)), c.l.norm());
   }
   return 1.0 - inside / m.volume();

@@ -8,6 +8,7 @@
 // A sphere's part inside a finite cylinder has no closed form when the sphere crosses the
 // lateral surface: it is the integral over height of the exact circle-circle intersection
 // area, split where that area changes form and integrated by GSL's CQUAD.
+#include <cmath>
 #include <vector>
 
 #include "dem/system.hpp"
@@ -36,6 +37,9 @@ struct MeasurementCylinder {
   double radius = 0;                   // m
   double z_lo = 0, z_hi = 0;           // m
   double volume() const;
+  bool contains(const dem::Vec3& x) const {
+    return x.z() > z_lo && x.z() < z_hi && std::hypot(x.x() - axis.x(), x.y() - axis.y()) < radius;
+  }
 };
 
 // Volume of the sphere (centre c, radius r) inside the cylinder, m3.

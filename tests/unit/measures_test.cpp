@@ -145,6 +145,11 @@ TEST(Measures, CoreCylinderPorosity) {
   const measure::MeasurementCylinder core{Vec3::Zero(), 4 * r, 0.0, 8 * r};
   const double expected = 1 - (3 * whole - lens + whole / 2) / (pi * 16 * r * r * 8 * r);
   EXPECT_NEAR(measure::cylinder_porosity(s, contacts, core), expected, 1e-12);
+  // The core's inside (lens centres; the particle count behind a cylinder's Dr warning).
+  EXPECT_TRUE(core.contains(Vec3(2.8 * r, 2.8 * r, 7.9 * r)));    // radius 3.96 r
+  EXPECT_FALSE(core.contains(Vec3(2.9 * r, 2.9 * r, 4 * r)));     // radius 4.10 r
+  EXPECT_FALSE(core.contains(Vec3(0, 0, 8.1 * r)));
+  EXPECT_FALSE(core.contains(Vec3(0, 0, -0.1 * r)));
 }
 
 // Contact normals sampled from E(n) = (1/4pi)(1 + (a/2)(3cos^2 theta - 1)), a = 0.3, about z:
