@@ -29,7 +29,6 @@ class ServoIntegral {
   // delivered deviator (Pa) and height the specimen's (m) at this step; K the servo's boundary
   // stiffness (Pa per unit strain).
   double rate(double r_p, double cap, double q, double height, double K);
-  double integral_rate() const { return r_i_; }  // 1/s
   double tangent_stiffness() const;              // K_t, Pa
   double T_i(double K) const;                    // s
 
