@@ -87,8 +87,8 @@ std::string summary_table(const std::string& path, bool csv) {
     r.push_back(std::to_string(cens[c]));
     r.push_back(std::to_string(failed[c]));
     r.push_back(std::to_string(flow[c]));
-    if (method[c] == "above_limit")
-      r.push_back("> " + std::to_string(limit[c]));
+    if (method[c] == "order_statistics" && std::isnan(NL[c]))  // the sample median is above the limit
+      r.push_back("> " + std::to_string(limit[c]) + " [" + g(NLlo[c]) + ", " + g(NLhi[c]) + "]");
     else
       r.push_back(interval(NL[c], NLlo[c], NLhi[c]));
     r.push_back(method[c]);
@@ -103,7 +103,8 @@ std::string summary_table(const std::string& path, bool csv) {
   for (const auto& r : rows)
     for (std::size_t j = 0; j < r.size(); ++j) w[j] = std::max(w[j], r[j].size());
   out << root.attr_text("name") << ": " << n.size() << " conditions (N_L: cycles to liquefaction; "
-      << "t = geometric mean, censored_profile = censored log-normal, kaplan_meier = median; "
+      << "t = geometric mean, censored_profile = censored log-normal, order_statistics = sample median "
+      << "with its distribution-free interval (> limit: more than half censored); "
       << "flow: liquefied before the first load reversal, kept out of N_L)\n";
   for (const auto& r : rows) {
     for (std::size_t j = 0; j < r.size(); ++j) {

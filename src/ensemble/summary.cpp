@@ -11,6 +11,7 @@
 #include "stats/hash.hpp"
 #include "stats/kaplan_meier.hpp"
 #include "stats/lognormal_gof.hpp"
+#include "stats/median_life.hpp"
 #include "stats/mixed_resistance_curve.hpp"
 
 namespace liq::ensemble {
@@ -29,10 +30,11 @@ Estimate t_of(const std::vector<double>& x, const std::string& what) {
   return from(stats::t_interval(x));
 }
 
-// Mean of ln N_L with censoring: the censored log-normal MLE's mu (NaN if it has none).
+// Mean of ln N_L with censoring for a bootstrap resample: the censored log-normal MLE's mu (NaN
+// if it has none; the same conditions as the interval's, without its profile).
 double censored_mu(const std::vector<double>& y, const std::vector<bool>& c) {
-  const auto f = stats::censored_lognormal_interval(y, c);
-  return f.ok ? f.mu.estimate : kNaN;
+  const auto f = stats::censored_normal_mle(y, c);
+  return f.ok && std::isfinite(f.mu) ? f.mu : kNaN;
 }
 
 double field_value(const lab::StateRecord& r, const std::string& name) {
@@ -128,10 +130,10 @@ ConditionSummary summarize_condition(const StudyPlan& plan, const Condition& con
     s.km_median.lo = std::isnan(km.median_lo) ? kNaN : km.median_lo;
     s.km_median.hi = std::isnan(km.median_hi) ? inf : km.median_hi;
     if (std::isnan(km.median)) s.km_median.why = "more than half censored: the Kaplan-Meier curve stays above 0.5";
-    const auto li = stats::censored_lognormal_interval(cs.y, cs.censored);
-    if (li.ok) {
-      s.method = s.censored == 0 ? "t" : "censored_profile";
-      s.N_L = exp_of(li.mu);
+    const stats::MedianLife m = stats::median_life(cs.y, cs.censored);
+    s.method = m.method;
+    s.N_L = exp_of(m.ln_median);
+    if (m.fit.ok) {
       if (s.censored == 0)
         s.N_L_boot = exp_of(stats::bootstrap_mean_interval(cs.y, seed));
       else {
@@ -156,15 +158,8 @@ ConditionSummary summarize_condition(const StudyPlan& plan, const Condition& con
       const std::string why = "fewer than 2 liquefied replicas: no log-normal estimate";
       s.N_L_boot = Estimate::none(why);
       s.gof_p = Estimate::none(why);
-      if (std::isfinite(km.median)) {
-        s.method = "kaplan_meier";
-        s.N_L = s.km_median;
-      } else {
-        s.method = "above_limit";  // the median lies beyond the cycle limit: "N_L > limit"
-        s.N_L = Estimate::none("the median lies beyond the cycle limit (N_L > limit): no point estimate");
-        s.N_L.lo = double(s.limit);
-        s.N_L.hi = std::numeric_limits<double>::infinity();
-      }
+      if (m.median_above_limit)
+        s.N_L.why = "more than half the replicas reached the cycle limit: the sample median is above it";
     }
   }
   // Fabric and energies at fixed fractions of each liquefied (cyclic) replica's life.

@@ -41,9 +41,9 @@ struct ConditionSummary {
   long n = 0, liquefied = 0, censored = 0, failed = 0;
   long flow_first_load = 0;  // liquefied before the first load reversal (among `liquefied`)
   long limit = 0;            // cycle limit
-  // t | censored_profile | kaplan_meier | above_limit | no_data | monotonic
+  // t | censored_profile | order_statistics (fewer than 2 liquefied) | no_data | monotonic
   std::string method;
-  Estimate N_L;        // geometric mean (t, censored_profile) or median (kaplan_meier), 95% CI
+  Estimate N_L;        // geometric mean (t, censored_profile) or sample median (order_statistics), 95% CI
   Estimate N_L_boot;   // percentile bootstrap interval on the same estimator
   Estimate km_median;  // Kaplan-Meier median with the Brookmeyer-Crowley interval
   Estimate gof_p;      // p-value of the log-normal's goodness of fit (value only)

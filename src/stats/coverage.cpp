@@ -16,6 +16,7 @@
 #include "stats/censored_lognormal.hpp"
 #include "stats/hash.hpp"
 #include "stats/lognormal_gof.hpp"
+#include "stats/median_life.hpp"
 #include "stats/mixed_resistance_curve.hpp"
 #include "stats/random.hpp"
 
@@ -143,14 +144,14 @@ CellResult run_coverage_cell(const CoverageCell& cell, int draws, std::uint64_t 
       }
     }
     for (std::size_t l = 0; l < L; ++l) {  // (i) each condition's median N_L
-      const LogMedianInterval m = censored_lognormal_interval(y_level[l], c_level[l], d.level);
+      const MedianLife m = median_life(y_level[l], c_level[l], d.level);
       const double truth = t.alpha + t.beta * std::log(d.csr[l]) + t.offset;
-      if (!m.ok) {
-        ++r.median.skipped;
-      } else {
-        r.median.add(truth, m.mu.lo, m.mu.hi);
-        r.median.unbounded += std::isfinite(m.mu.lo) && std::isfinite(m.mu.hi) ? 0 : 1;
-      }
+      const bool unbounded = !std::isfinite(m.ln_median.lo) || !std::isfinite(m.ln_median.hi);
+      r.median.add(truth, m.ln_median.lo, m.ln_median.hi);
+      r.median.unbounded += unbounded ? 1 : 0;
+      Tally& part = m.fit.ok ? r.median_fit : r.median_order;
+      part.add(truth, m.ln_median.lo, m.ln_median.hi);
+      part.unbounded += unbounded ? 1 : 0;
       if (cell.gof) {
         const GoodnessOfFit g = lognormal_gof(y_level[l], c_level[l], finalise(draw_seed + l + 1));
         if (std::isfinite(g.p_value)) ++r.gof_tests, r.gof_rejections += g.p_value < 0.05 ? 1 : 0;
@@ -219,7 +220,8 @@ std::string coverage_report(const std::vector<CellResult>& cells, const Coverage
                   c.cell.weibull ? "Weibull" : "log-normal", c.cell.packings, 100 * c.cell.censored, 100 * c.censored,
                   c.cycle_limit, c.seconds);
     out += buf;
-    out += row("median", c.median) + row("b", c.b) + row("CRR15", c.crr15);
+    out += row("median", c.median) + row(" | fit", c.median_fit) + row(" | order", c.median_order) + row("b", c.b) +
+           row("CRR15", c.crr15);
     if (c.gof_tests > 0) {
       std::snprintf(buf, sizeof buf, "  GOF     rejects %.1f%% of %ld conditions at the 5%% level\n",
                     100.0 * double(c.gof_rejections) / double(c.gof_tests), c.gof_tests);
@@ -230,10 +232,13 @@ std::string coverage_report(const std::vector<CellResult>& cells, const Coverage
     const char* names[3] = {"median", "b", "CRR15"};
     for (int q = 0; q < 3; ++q) {
       pooled[q].merge(*t[q]);
-      if (t[q]->n > 0 && t[q]->coverage() < k.cell_min) {
+      if (t[q]->n == 0 || t[q]->coverage() < k.cell_min || t[q]->low_rate() > k.cell_tail_max ||
+          t[q]->high_rate() > k.cell_tail_max) {
         cells_ok = false;
-        std::snprintf(buf, sizeof buf, "  FAIL: %s coverage %.1f%% < %.0f%% in the %d-packing %.0f%% cell\n", names[q],
-                      100 * t[q]->coverage(), 100 * k.cell_min, c.cell.packings, 100 * c.cell.censored);
+        std::snprintf(buf, sizeof buf,
+                      "  FAIL: %s coverage %.1f%% (min %.0f%%), tails %.1f%%/%.1f%% (max %.1f%%) in the %d-packing %.0f%% cell\n",
+                      names[q], 100 * t[q]->coverage(), 100 * k.cell_min, 100 * t[q]->low_rate(),
+                      100 * t[q]->high_rate(), 100 * k.cell_tail_max, c.cell.packings, 100 * c.cell.censored);
         failures += buf;
       }
     }
@@ -256,8 +261,9 @@ std::string coverage_report(const std::vector<CellResult>& cells, const Coverage
   }
   pass = cells_ok && pooled_ok;
   std::snprintf(buf, sizeof buf,
-                "criteria: pooled coverage %.0f-%.0f%%, every cell >= %.0f%%, each pooled tail <= %.1f%%: %s\n",
-                100 * k.pooled_lo, 100 * k.pooled_hi, 100 * k.cell_min, 100 * k.tail_max, pass ? "PASS" : "FAIL");
+                "criteria: pooled coverage %.0f-%.0f%% with each tail <= %.1f%%; every cell >= %.0f%% with each tail <= %.1f%%: %s\n",
+                100 * k.pooled_lo, 100 * k.pooled_hi, 100 * k.tail_max, 100 * k.cell_min, 100 * k.cell_tail_max,
+                pass ? "PASS" : "FAIL");
   out += failures + buf;
   return out;
 }

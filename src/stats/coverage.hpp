@@ -3,7 +3,8 @@
 // J packings each tested at every CSR level (common random numbers):
 //   ln N_ij = alpha + beta ln CSR_i + u_j + e_ij,  u_j ~ N(0, tau^2),  e_ij ~ N(0, sigma^2),
 // right-censored at a cycle limit set for a target overall censored fraction. Every draw goes
-// through the production functions: censored_lognormal_interval per condition (CSR level),
+// through the production functions: median_life per condition (CSR level; the summary's own
+// estimator, so every condition counts, whichever interval it gets),
 // fit_mixed_resistance_curve for b and CRR15, lognormal_gof where asked. A Weibull cell swaps
 // the normal packing effect for a log-Weibull one (N_L Weibull across packings, shape
 // pi / (tau sqrt 6)) with the same sd, to show what a wrong distribution does. The truths: each
@@ -45,7 +46,8 @@ struct Tally {
 struct CellResult {
   CoverageCell cell;
   double cycle_limit = 0, censored = 0;  // the limit used and the censored fraction seen
-  Tally median, b, crr15;                // median.skipped: conditions without an estimate (-> KM)
+  Tally median, b, crr15;                // median: every condition, through stats::median_life
+  Tally median_fit, median_order;        // median split by method: log-normal fit | order statistics
   long gof_tests = 0, gof_rejections = 0;  // at the 5% level
   double seconds = 0;
 };
@@ -67,11 +69,12 @@ struct ConditionCoverage {
 ConditionCoverage one_condition_coverage(int n, double censored, int draws, std::uint64_t seed);
 
 struct CoverageCriteria {
-  double pooled_lo = 0.93, pooled_hi = 0.97, cell_min = 0.91, tail_max = 0.035;
+  double pooled_lo = 0.93, pooled_hi = 0.97, cell_min = 0.91, tail_max = 0.035, cell_tail_max = 0.035;
 };
-// The report table; `pass` is set from the criteria on the log-normal cells (pooled per
-// quantity: coverage within [pooled_lo, pooled_hi] and each tail <= tail_max; every cell >=
-// cell_min). Weibull cells are reported only.
+// The report table; `pass` is set from the criteria on the log-normal cells: pooled per
+// quantity, coverage within [pooled_lo, pooled_hi]; in every cell, coverage >= cell_min and
+// each tail <= cell_tail_max; pooled tails <= tail_max. The median's split by method is reported,
+// not judged. Weibull cells are reported only.
 std::string coverage_report(const std::vector<CellResult>& cells, const CoverageCriteria& criteria, bool& pass);
 
 }  // namespace liq::stats

@@ -268,12 +268,16 @@ TEST(Ensemble, CensoredConditionIsNotReportedAsLiquefied) {
   // Condition 1 (8 kPa, CSR 0.04, 2-cycle limit): every replica right-censored.
   EXPECT_EQ(liq[0], 0);
   EXPECT_EQ(cens[0], 2);
-  EXPECT_EQ(method[0], "above_limit");
+  EXPECT_EQ(method[0], "order_statistics");
   const io::H5File file = io::H5File::open_read(f);
-  const auto NL = file.root().open_group("summary/conditions").read_doubles("N_L");
-  EXPECT_TRUE(std::isnan(NL[0])) << "no point estimate, only N_L > limit";
+  const io::H5Group sc = file.root().open_group("summary/conditions");
+  const auto NL = sc.read_doubles("N_L"), lo = sc.read_doubles("N_L_lo"), hi = sc.read_doubles("N_L_hi");
+  EXPECT_TRUE(std::isnan(NL[0])) << "no point estimate: the sample median is above the limit";
+  // Two replicas cannot bound a median at 95% (both above it with probability 1/4): [0, inf).
+  EXPECT_EQ(lo[0], 0.0);
+  EXPECT_TRUE(std::isinf(hi[0]));
   const std::string table = read_file(reference(2) + ".log");
-  EXPECT_NE(table.find("> 2"), std::string::npos) << table;
+  EXPECT_NE(table.find("> 2 [0, inf]"), std::string::npos) << table;
   // Condition 2 (45 kPa) liquefies at least once; its estimate is censoring-aware if any is censored.
   EXPECT_GE(liq[1], 1);
   if (cens[1] > 0) {

@@ -1,9 +1,11 @@
-// The coverage study of bench/coverage at 300 draws per cell (issue 11, item 5): the same code
-// (stats/coverage.hpp) on the 3 x 3 grid of 4, 8, 12 packings x 0, 25, 50% censored. With 300
-// campaigns a cell's coverage of b or CRR15 has a binomial sd of 1.3%, the pooled one (~2,600
-// campaigns; ~7,500 conditions for the median) 0.4%: the window 91-99% pooled is > 9 sd wide
-// of 95%, the per-cell floor 89% is 4.6 sd below it, the pooled tail ceiling 4% is 4 sd above
-// 2.5%. The full study (bench/coverage/run.sh) holds them to 93-97%, 91% and 3.5%.
+// The coverage study of bench/coverage at 300 draws per cell (issue 11, item 4): the same code
+// (stats/coverage.hpp, through the summary's own median estimator) on the 3 x 3 grid of 4, 8,
+// 12 packings x 0, 25, 50% censored. With 300 campaigns a cell's coverage of b or CRR15 has a
+// binomial sd of 1.3% and a 2.5% tail one of 0.9%; the median's (900 conditions per cell)
+// 0.7% and 0.5%. The window 91-99% holds for every cell (>= 3 sd of 95%), a cell's tail may
+// reach 6% (3.9 sd above 2.5% for b), a pooled tail 4% (pooled over ~2,700 campaigns, 4.9 sd).
+// The full study (bench/coverage/run.sh, 4000 draws) holds them to 93-97% pooled, 91% and 3.5%
+// per cell.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,7 +19,7 @@ TEST(CoverageStudy, NominalOnTheGrid) {
   std::vector<CellResult> cells;
   for (const CoverageCell& cell : coverage_grid()) cells.push_back(run_coverage_cell(cell, 300, 20260311));
   bool pass = false;
-  const std::string report = coverage_report(cells, CoverageCriteria{0.91, 0.99, 0.89, 0.04}, pass);
+  const std::string report = coverage_report(cells, CoverageCriteria{0.91, 0.99, 0.91, 0.04, 0.06}, pass);
   std::printf("%s", report.c_str());
   EXPECT_TRUE(pass) << report;
 
@@ -26,7 +28,8 @@ TEST(CoverageStudy, NominalOnTheGrid) {
     const Tally* t[3] = {&c.median, &c.b, &c.crr15};
     for (int q = 0; q < 3; ++q) {
       pooled[q].merge(*t[q]);
-      EXPECT_GE(t[q]->coverage(), 0.89) << q << " in the " << c.cell.packings << "-packing " << c.cell.censored << " cell";
+      EXPECT_GE(t[q]->coverage(), 0.91) << q << " in the " << c.cell.packings << "-packing " << c.cell.censored << " cell";
+      EXPECT_LE(t[q]->coverage(), 0.99) << q << " in the " << c.cell.packings << "-packing " << c.cell.censored << " cell";
       EXPECT_GT(t[q]->n, 200);  // the cells are not mostly skipped
     }
   }

@@ -7,6 +7,7 @@
 #include "stats/censored_normal.hpp"
 #include "stats/intervals.hpp"
 #include "stats/kaplan_meier.hpp"
+#include "stats/median_life.hpp"
 #include "stats/random.hpp"
 #include "stats/mixed_resistance_curve.hpp"
 #include "stats/two_stage.hpp"
@@ -117,6 +118,67 @@ TEST(CensoredLogNormal, NoFiniteEstimateWithoutTwoEvents) {
   const std::vector<std::vector<double>> x(3, {1.0});
   EXPECT_FALSE(fit_censored_normal(x, {1, 3, 3}, {false, true, true}).ok);
   EXPECT_FALSE(fit_censored_normal(x, {3, 3, 3}, {true, true, true}).ok);
+}
+
+// The order-statistic interval of the median (stats/median_life.hpp), by hand: at 95% the rank
+// k is the largest with P(Bin(n, 1/2) <= k - 1) <= 2.5%: n = 5 none (1/32 = 3.1%), n = 6 and 8
+// k = 1 (1/64, 1/256; for n = 8, P(<= 1) = 9/256 = 3.5%), n = 10 k = 2 (11/1024; P(<= 2) =
+// 56/1024 = 5.5%). A censored value bounds from below only: it can be a lower edge, never an
+// upper one.
+TEST(MedianOrderInterval, RanksByHandAndCensoredEdges) {
+  auto ln = [](std::vector<double> v) {
+    for (double& x : v) x = std::log(x);
+    return v;
+  };
+  const MedianLife five = median_order_interval(ln({1, 2, 3, 4, 5}), std::vector<bool>(5, false));
+  EXPECT_EQ(five.ln_median.lo, -INFINITY);
+  EXPECT_EQ(five.ln_median.hi, INFINITY);
+  EXPECT_NEAR(std::exp(five.ln_median.estimate), 3.0, 1e-12);
+  const MedianLife eight = median_order_interval(ln({8, 1, 7, 2, 6, 3, 5, 4}), std::vector<bool>(8, false));
+  EXPECT_NEAR(std::exp(eight.ln_median.lo), 1.0, 1e-12);
+  EXPECT_NEAR(std::exp(eight.ln_median.hi), 8.0, 1e-12);
+  EXPECT_NEAR(std::exp(eight.ln_median.estimate), std::sqrt(20.0), 1e-12);  // mean of ln 4 and ln 5
+  const MedianLife ten = median_order_interval(ln({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}), std::vector<bool>(10, false));
+  EXPECT_NEAR(std::exp(ten.ln_median.lo), 2.0, 1e-12);
+  EXPECT_NEAR(std::exp(ten.ln_median.hi), 9.0, 1e-12);
+  // Ten replicas, one liquefied at 3 cycles, nine reached the limit of 20.
+  std::vector<double> y = ln({3, 20, 20, 20, 20, 20, 20, 20, 20, 20});
+  std::vector<bool> c(10, true);
+  c[0] = false;
+  const MedianLife cens = median_life(y, c);
+  EXPECT_EQ(cens.method, "order_statistics");
+  EXPECT_TRUE(std::isnan(cens.ln_median.estimate));
+  EXPECT_TRUE(cens.median_above_limit);
+  EXPECT_NEAR(std::exp(cens.ln_median.lo), 20.0, 1e-9);  // X_(2) is at least the limit
+  EXPECT_EQ(cens.ln_median.hi, INFINITY);
+}
+
+// Its coverage is distribution-free: exponential samples (far from log-normal) of n = 8 and 10,
+// censored at the 60% quantile, the true median ln 2 inside 95% or more of the time, each side
+// missing <= 2.5%: exactly 1/256 per side for n = 8 uncensored, so with 4000 draws (sd 0.25%)
+// a miss rate above 2.5% is > 6 sd away.
+TEST(MedianOrderInterval, CoversAnyContinuousDistribution) {
+  Random rng(20261216);
+  for (int n : {8, 10}) {
+    long low = 0, high = 0;
+    const int draws = 4000;
+    const double limit = -std::log(0.4);  // exponential 60% quantile
+    for (int k = 0; k < draws; ++k) {
+      std::vector<double> y(n);
+      std::vector<bool> c(n);
+      for (int i = 0; i < n; ++i) {
+        const double x = -std::log(1 - rng.uniform());
+        c[i] = x > limit;
+        y[i] = std::log(std::min(x, limit));
+      }
+      const MedianLife m = median_order_interval(y, c);
+      low += m.ln_median.lo > std::log(std::log(2.0)) ? 1 : 0;
+      high += m.ln_median.hi < std::log(std::log(2.0)) ? 1 : 0;
+    }
+    EXPECT_LE(double(low) / draws, 0.025) << "n " << n;
+    EXPECT_LE(double(high) / draws, 0.025) << "n " << n;
+    EXPECT_GT(low, 0) << "n " << n;  // the lower edge is not trivially -inf
+  }
 }
 
 // ln N_L = (ln a - ln CSR)/b + u_packing + e: each of 60 packings at four CSR levels, the
