@@ -87,7 +87,7 @@ std::string summary_table(const std::string& path, bool csv) {
     r.push_back(std::to_string(cens[c]));
     r.push_back(std::to_string(failed[c]));
     r.push_back(std::to_string(flow[c]));
-    if (method[c] == "order_statistics" && std::isnan(NL[c]))  // the sample median is above the limit
+    if (method[c] == "order_statistics" && std::isnan(NL[c]) && 2 * cens[c] > liq[c] + cens[c])  // median above the limit
       r.push_back("> " + std::to_string(limit[c]) + " [" + g(NLlo[c]) + ", " + g(NLhi[c]) + "]");
     else
       r.push_back(interval(NL[c], NLlo[c], NLhi[c]));
@@ -104,7 +104,7 @@ std::string summary_table(const std::string& path, bool csv) {
     for (std::size_t j = 0; j < r.size(); ++j) w[j] = std::max(w[j], r[j].size());
   out << root.attr_text("name") << ": " << n.size() << " conditions (N_L: cycles to liquefaction; "
       << "t = geometric mean, censored_profile = censored log-normal, order_statistics = sample median "
-      << "with its distribution-free interval (> limit: more than half censored); "
+      << "with its distribution-free interval (> limit: more than half censored; - : half censored); "
       << "flow: liquefied before the first load reversal, kept out of N_L)\n";
   for (const auto& r : rows) {
     for (std::size_t j = 0; j < r.size(); ++j) {

@@ -155,11 +155,14 @@ ConditionSummary summarize_condition(const StudyPlan& plan, const Condition& con
       s.gof_p.value = gof.p_value;
       if (!std::isfinite(gof.p_value)) s.gof_p.why = "no finite log-normal fit for a goodness-of-fit test";
     } else {
-      const std::string why = "fewer than 2 liquefied replicas: no log-normal estimate";
+      const std::string why = s.liquefied < 2 ? "fewer than 2 liquefied replicas: no log-normal estimate"
+                                              : "no finite log-normal fit (the liquefied replicas are tied)";
       s.N_L_boot = Estimate::none(why);
       s.gof_p = Estimate::none(why);
-      if (m.median_above_limit)
-        s.N_L.why = "more than half the replicas reached the cycle limit: the sample median is above it";
+      if (std::isnan(s.N_L.value))
+        s.N_L.why = m.median_above_limit
+                        ? "more than half the replicas reached the cycle limit: the sample median is above it"
+                        : "half the replicas reached the cycle limit: the sample median is not observed";
     }
   }
   // Fabric and energies at fixed fractions of each liquefied (cyclic) replica's life.

@@ -3,8 +3,8 @@
 // so the same replicas give the same summary on any rank count and after any resume.
 //   per condition: counts (flow on first loading apart: not a cyclic count, kept out of N_L);
 //     N_L on the log scale (t-interval without censoring, the calibrated profile-likelihood
-//     interval of the censored log-normal with censoring, the Kaplan-Meier median with fewer
-//     than two liquefied, "N_L > limit" when the median lies beyond the cycle limit), a
+//     interval of the censored log-normal with censoring, the sample median with its
+//     distribution-free order-statistic interval with fewer than two liquefied), a
 //     bootstrap interval and the Kaplan-Meier median beside it, a goodness-of-fit p-value of the
 //     log-normal, the proportion liquefied (Wilson), peak ru, and fabric/energy measures at
 //     N/N_L = 0, 0.25, 0.5, 0.75, 1 sampled at the load peaks;

@@ -27,7 +27,7 @@
 namespace liq::stats {
 
 struct LogMedianInterval {
-  bool ok = false;      // false: fewer than 2 liquefied replicas, or no finite MLE -> Kaplan-Meier
+  bool ok = false;      // false: fewer than 2 liquefied replicas, or no finite MLE -> order statistics (median_life.hpp)
   Interval mu;          // on ln N_L (NaN when !ok)
   double sigma = 0;     // sample sd ("t") or the censored MLE's sigma ("profile")
   double df = 0;        // nu of the threshold

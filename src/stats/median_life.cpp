@@ -35,15 +35,14 @@ MedianLife median_order_interval(const std::vector<double>& y, const std::vector
   m.ln_median.hi = k >= 1 && upper_rank <= long(events.size()) ? events[std::size_t(upper_rank - 1)] : kInf;
   // The sample median is observed when its order statistics are liquefied values below every limit.
   long below = 0;
-  while (below < long(events.size()) && events[std::size_t(below)] < first_limit) ++below;
+  while (below < long(events.size()) && events[std::size_t(below)] <= first_limit) ++below;
   const long need = n / 2 + 1;  // rank of the upper middle order statistic
   if (n > 0 && below >= need) {
     m.ln_median.estimate = n % 2 ? events[std::size_t(n / 2)] : 0.5 * (events[std::size_t(n / 2 - 1)] + events[std::size_t(n / 2)]);
   } else {
     m.ln_median.estimate = kNaN;
-    m.median_above_limit = n > 0;
+    m.median_above_limit = 2 * (n - long(events.size())) > n;
   }
-  if (n == 0) m.method = "none";
   return m;
 }
 

@@ -10,11 +10,14 @@
 //   misses with probability <= (1 - level)/2 for any continuous distribution. A censored
 //   replica only bounds its N_L from below, so the lower edge is the k-th smallest observed
 //   value (never above the true X_(k)) and the upper edge the (n-k+1)-th smallest liquefied
-//   one (+inf when fewer liquefied): conservative, still exact in coverage. When no k exists
+//   one (+inf when fewer liquefied): conservative. The guarantee is unconditional (over all
+//   samples); given that fewer than two liquefied (when this interval is used) a side can miss
+//   more often: bench/coverage reports it per cell. When no k exists
 //   (n <= 5 at 95%) the lower edge is -inf (N_L 0): four replicas cannot bound a median at
 //   95% without a distributional assumption, and the interval says so.
 //   The point estimate is the sample median when it is observed (the middle order statistics
-//   liquefied), otherwise NaN with `median_above_limit` (more than half reached the limit).
+//   liquefied, none above a limit), otherwise NaN; `median_above_limit` when more than half
+//   reached their limit (the sample median is then above the lowest limit).
 #include <string>
 #include <vector>
 
@@ -24,9 +27,9 @@
 namespace liq::stats {
 
 struct MedianLife {
-  std::string method;               // "t" | "censored_profile" | "order_statistics" | "none" (n = 0)
+  std::string method;               // "t" | "censored_profile" | "order_statistics"
   Interval ln_median;               // on ln N_L; estimate NaN when not observed; edges may be +-inf
-  bool median_above_limit = false;  // order_statistics: the sample median is a censored value
+  bool median_above_limit = false;  // order_statistics: more than half the replicas censored
   LogMedianInterval fit;            // the log-normal fit (fit.ok false under order_statistics)
 };
 

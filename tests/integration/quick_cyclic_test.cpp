@@ -160,23 +160,9 @@ TEST(QuickCyclic, LiquefiesAndTheCountsMatchTheSeries) {
     EXPECT_GE(last.ru, 0.95);
     EXPECT_NEAR(last.ru, res.ru_peak, 1e-12);  // all earlier states were below 0.95
   }
-  // Double amplitude is the peak-to-trough strain over any half cycle of the load. The strains
-  // recorded at two consecutive load reversals (and the start, eps_a = 0, before the first)
-  // both lie in the half cycle between them, so before N_double_amplitude no two consecutive
-  // extrema differ by 5% or more; and if some pair does, the count is at or before the later.
-  double eps_prev = 0, first_da_pair = -1;
-  for (const auto& row : res.extrema) {
-    const double swing = std::abs(row.eps_a - eps_prev);
-    if (res.N_double_amplitude < 0 || row.cycle < res.N_double_amplitude) {
-      EXPECT_LT(swing, 0.05) << "cycle " << row.cycle;
-    }
-    if (swing >= 0.05 && first_da_pair < 0) first_da_pair = row.cycle;
-    eps_prev = row.eps_a;
-  }
-  if (first_da_pair >= 0) {
-    EXPECT_GE(res.N_double_amplitude, 0.0);
-    EXPECT_LE(res.N_double_amplitude, first_da_pair);
-  }
+  // (Double amplitude over any half cycle is checked on closed-form signals in
+  // unit/criteria_test: this replica reaches ru 0.95 with at most 3.75% between two extrema,
+  // so a check of the rule here could not fail.)
 }
 
 // Acceptance 8 (first half): the delivered q at every peak and trough is within 2% of sigma_d

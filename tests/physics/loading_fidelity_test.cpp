@@ -13,8 +13,14 @@
 // 0.48, 0.10 at its 8 peaks and troughs - and liquefies by 5% double amplitude in its fifth
 // cycle (N_L 4.20), so the servo is checked at 8 extrema on the way down, not at one or two (the
 // loose Dr 0.15 train-load case this test used first flowed in its first cycle). At least 6 are
-// asserted; the largest error is 0.22% of sigma_d (110 Pa). ~19 s per cycle: ~160 s, labelled
-// `long` with the consolidation test it depends on.
+// asserted; the largest error is 0.22% of sigma_d (110 Pa). Without the integral action this
+// case reaches 1.58%, still inside the requirement (the test checks the 2%, not the servo's
+// design); the integral with its sign flipped fails it. A train-load case where the
+// proportional servo alone misses 2% over several extrema does not exist in this material at
+// this size: Dr 0.15-0.2 flows in the first cycle (N_L 0.18-0.54), Dr 0.25-0.3 under 20-65 kPa
+// peaks stays at ru <= 0.08 over 8 cycles with errors <= 0.13% (measured 2026-12-16; the
+// material is issue 14's). ~19 s per cycle: ~160 s, labelled `long` with the consolidation test
+// it depends on.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -32,11 +32,11 @@
 // scatter, which is all this test claims.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "stats/intervals.hpp"
 #include "support/lab_fixtures.hpp"
 
 namespace liq::test {
@@ -45,15 +45,10 @@ namespace {
 constexpr long kSeeds = 6;
 constexpr long kCycleLimit = 12;
 
-// Two-sided 95% t quantiles, 1-9 degrees of freedom.
-double t975(int dof) {
-  static const double t[] = {0, 12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262};
-  return t[std::clamp(dof, 1, 9)];
-}
-
 struct Outcome {
   double N = 0;
   bool censored = false, flow = false;
+  double period = 0;  // simulated time per load cycle over the test (s): T_sim, or more where the clock slowed
 };
 
 Outcome replica(long seed, double periods) {
@@ -61,23 +56,11 @@ Outcome replica(long seed, double periods) {
                                        "time_scaling.periods_T1=" + std::to_string(periods),
                                        "loading.cycles=" + std::to_string(kCycleLimit)}));
   EXPECT_EQ(r.status, "ok") << r.reason;
-  std::printf("  periods_T1 %.0f seed %ld: N_L %.2f%s%s, clock_min %.2f, %.0f s\n", periods, seed, r.N_L,
-              r.censored ? " censored" : "", r.flow_first_load ? " flow_first_load" : "", r.clock_min,
-              r.wall_seconds);
-  return {r.N_L, r.censored, r.flow_first_load};
-}
-
-double mean(const std::vector<double>& x) {
-  double s = 0;
-  for (double v : x) s += v;
-  return s / double(x.size());
-}
-
-double sd(const std::vector<double>& x) {
-  const double m = mean(x);
-  double s = 0;
-  for (double v : x) s += (v - m) * (v - m);
-  return std::sqrt(s / double(x.size() - 1));
+  const double period = r.series.empty() ? 0.0 : r.series.back().sim_time / r.series.back().cycle;
+  std::printf("  periods_T1 %.0f seed %ld: N_L %.2f%s%s, clock_min %.2f, %.4g s simulated per cycle, %.0f s\n",
+              periods, seed, r.N_L, r.censored ? " censored" : "", r.flow_first_load ? " flow_first_load" : "",
+              r.clock_min, period, r.wall_seconds);
+  return {r.N_L, r.censored, r.flow_first_load, period};
 }
 
 TEST(LoadingRate, HalvingTheRateMovesLnNLessThanHalfThePackingScatter) {
@@ -85,6 +68,15 @@ TEST(LoadingRate, HalvingTheRateMovesLnNLessThanHalfThePackingScatter) {
   int flow = 0, both_censored = 0;
   for (long seed = 1; seed <= kSeeds; ++seed) {
     const Outcome fast = replica(seed, 20), slow = replica(seed, 40);
+    // The comparison is a halving of the rate only if the slow arm ran slower: where the
+    // inertial clock governs both arms (a T_1 measured too short, a periods_T1 that reaches
+    // nothing), the two run alike and a small d would say nothing. 1.5: the clock may slow the
+    // fast arm near liquefaction, but not to within a third of the slow one.
+    if (!fast.flow && !slow.flow) {
+      const double ratio = slow.period / fast.period;
+      std::printf("seed %ld: simulated time per cycle, slow / fast = %.2f\n", seed, ratio);
+      EXPECT_GT(ratio, 1.5) << "seed " << seed << ": the slow arm did not run at a lower rate";
+    }
     if (fast.flow || slow.flow) {
       ++flow;
       std::printf("seed %ld: excluded (flow on first loading)\n", seed);
@@ -105,11 +97,11 @@ TEST(LoadingRate, HalvingTheRateMovesLnNLessThanHalfThePackingScatter) {
   std::printf("%d usable pairs; excluded: %d with flow on first loading, %d both censored, %zu one censored\n",
               n, flow, both_censored, bounds.size());
   ASSERT_GE(n, 4) << "too few usable pairs for a t-interval";
-  const double dbar = mean(d), half = t975(n - 1) * sd(d) / std::sqrt(double(n));
-  const double s_b = sd(level);
+  const double dbar = stats::mean(d), half = stats::t_quantile(0.95, n - 1) * stats::sample_sd(d) / std::sqrt(double(n));
+  const double s_b = stats::sample_sd(level);
   std::printf("mean paired ln(N_L(40)/N_L(20)) = %+.3f, 95%% t-interval [%+.3f, %+.3f]; sd of the paired "
               "differences %.3f; between-packing sd of ln N_L %.3f; tolerance s_b/2 = %.3f\n",
-              dbar, dbar - half, dbar + half, sd(d), s_b, 0.5 * s_b);
+              dbar, dbar - half, dbar + half, stats::sample_sd(d), s_b, 0.5 * s_b);
   EXPECT_LT(dbar + half, 0.5 * s_b);
   EXPECT_GT(dbar - half, -0.5 * s_b);
   for (double b : bounds) EXPECT_LT(b, 0.5 * s_b) << "a one-censored pair bounds |d| above the tolerance";

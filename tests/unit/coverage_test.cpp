@@ -1,11 +1,13 @@
 // The coverage study of bench/coverage at 300 draws per cell (issue 11, item 4): the same code
 // (stats/coverage.hpp, through the summary's own median estimator) on the 3 x 3 grid of 4, 8,
-// 12 packings x 0, 25, 50% censored. With 300 campaigns a cell's coverage of b or CRR15 has a
-// binomial sd of 1.3% and a 2.5% tail one of 0.9%; the median's (900 conditions per cell)
-// 0.7% and 0.5%. The window 91-99% holds for every cell (>= 3 sd of 95%), a cell's tail may
-// reach 6% (3.9 sd above 2.5% for b), a pooled tail 4% (pooled over ~2,700 campaigns, 4.9 sd).
-// The full study (bench/coverage/run.sh, 4000 draws) holds them to 93-97% pooled, 91% and 3.5%
-// per cell.
+// 12 packings x 0, 25, 50% censored. Count campaigns, not conditions: the three CSR levels of
+// a campaign share its packings. With 300 campaigns a cell's coverage has a binomial sd of
+// 1.3% at 95%, so the floor of 91% per cell is 3 sd below; the cells with 50% censored sit
+// near 97.5% (the profile's price there, see the full study), so there is no per-cell cap.
+// A cell's tail may reach 6%: for a true 2.5%, P(Bin(300, 0.025) > 18) = 2.4e-4 per check. Pooled
+// over ~2,700 campaigns the window is 91-99% and each tail <= 4% (4.9 sd above 2.5%). The full
+// study (bench/coverage/run.sh, 4000 draws) holds them to 93-97% pooled and, per cell, >= 91%
+// with each tail <= 3.5%.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -29,7 +31,6 @@ TEST(CoverageStudy, NominalOnTheGrid) {
     for (int q = 0; q < 3; ++q) {
       pooled[q].merge(*t[q]);
       EXPECT_GE(t[q]->coverage(), 0.91) << q << " in the " << c.cell.packings << "-packing " << c.cell.censored << " cell";
-      EXPECT_LE(t[q]->coverage(), 0.99) << q << " in the " << c.cell.packings << "-packing " << c.cell.censored << " cell";
       EXPECT_GT(t[q]->n, 200);  // the cells are not mostly skipped
     }
   }

@@ -143,7 +143,7 @@ TEST(CensoredLogNormalInterval, CensoredSampleEdges) {
 }
 
 TEST(CensoredLogNormalInterval, NoEstimateWithoutTwoLiquefiedAndDegenerateSamples) {
-  // One liquefied replica: no finite MLE; the caller falls back to Kaplan-Meier.
+  // One liquefied replica: no finite MLE; the summary falls back to order statistics.
   LogMedianInterval r = censored_lognormal_interval({1.0, 3.0, 3.0}, {false, true, true});
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.method, "none");

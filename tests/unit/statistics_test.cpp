@@ -151,12 +151,33 @@ TEST(MedianOrderInterval, RanksByHandAndCensoredEdges) {
   EXPECT_TRUE(cens.median_above_limit);
   EXPECT_NEAR(std::exp(cens.ln_median.lo), 20.0, 1e-9);  // X_(2) is at least the limit
   EXPECT_EQ(cens.ln_median.hi, INFINITY);
+  // Half censored (n = 2: 3 liquefied, 20 reached): the median sqrt(3 X), X > 20, is not
+  // observed and may lie below the limit: NaN, not "above the limit".
+  const MedianLife half = median_life(ln({3, 20}), {false, true});
+  EXPECT_TRUE(std::isnan(half.ln_median.estimate));
+  EXPECT_FALSE(half.median_above_limit);
+  EXPECT_EQ(half.ln_median.lo, -INFINITY);
+  // A replica that liquefied exactly at the limit cycle ranks below the censored ones there.
+  const MedianLife tie = median_order_interval(ln({2, 20, 20}), {false, false, true});
+  EXPECT_NEAR(std::exp(tie.ln_median.estimate), 20.0, 1e-9);
+  // Censored at different limits: a censored 5 stands below a liquefied 9 only as a bound, so
+  // the median of (4, >5, 9) is not observed.
+  const MedianLife mixed = median_order_interval(ln({4, 5, 9}), {false, true, false});
+  EXPECT_TRUE(std::isnan(mixed.ln_median.estimate));
+  EXPECT_FALSE(mixed.median_above_limit);
+  // One replica, liquefied: its value, no interval.
+  const MedianLife one = median_life(ln({7}), {false});
+  EXPECT_EQ(one.method, "order_statistics");
+  EXPECT_NEAR(std::exp(one.ln_median.estimate), 7.0, 1e-12);
+  EXPECT_EQ(one.ln_median.lo, -INFINITY);
+  EXPECT_EQ(one.ln_median.hi, INFINITY);
 }
 
 // Its coverage is distribution-free: exponential samples (far from log-normal) of n = 8 and 10,
 // censored at the 60% quantile, the true median ln 2 inside 95% or more of the time, each side
-// missing <= 2.5%: exactly 1/256 per side for n = 8 uncensored, so with 4000 draws (sd 0.25%)
-// a miss rate above 2.5% is > 6 sd away.
+// missing <= 2.5%. The exact miss rates uncensored are 1/256 = 0.39% (n = 8) and 11/1024 =
+// 1.07% (n = 10) per side, censoring only lowers them; over 4000 draws a rate of 2.5% has an
+// sd of 0.25%, so the bound is >= 5.7 sd above either.
 TEST(MedianOrderInterval, CoversAnyContinuousDistribution) {
   Random rng(20261216);
   for (int n : {8, 10}) {
