@@ -29,7 +29,10 @@
 // [-0.26, +0.02] against s_b/2 = 0.59. Every pair moves the same way, and a first run over 8
 // seeds with a 15-cycle limit (6 pairs) gave -0.185 [-0.364, -0.007]: at 40 T_1 the quick
 // specimen liquefies ~15% sooner, a real rate effect at 20 T_1, small against the packings'
-// scatter, which is all this test claims.
+// scatter, which is all this test claims. The slow arm ran 1.77-2.00x the simulated time per
+// cycle of the fast one (2026-12-16). With T_1 measured 4x too short (the one-way travel time
+// H/c for the quarter-wave period 4H/c) the inertial clock governs both arms: d shrinks to
+// -0.05 and would pass, but the ratio falls to 1.07-1.68 and 4 of 6 seeds fail it.
 #include <gtest/gtest.h>
 
 #include <cmath>
