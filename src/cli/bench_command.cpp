@@ -1,7 +1,8 @@
 // `liq bench`: engine throughput on a dense, frictional, periodic packing (issue 2, item 7):
 // radii uniform in [1.25, 1.75] mm, 2640 kg/m3, kn = ks = 3e8 N/m, mu = 0.5, a normal dashpot
 // giving e = 0.5, no shear dashpot, no local damping, dt = 5e-8 s. The peer decks in
-// bench/peers run the same packing file with the same law.
+// bench/peers run the same packing file with the same law. `--law` times another shipped
+// contact model on the same packing: `rolling` adds PFC rrlinear (mu_r = 0.3).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <numbers>
 
 #include "cli/commands.hpp"
+#include "dem/contact_forces.hpp"
 #include "dem/models/registry.hpp"
 #include "dem/system.hpp"
 #include "io/packing_file.hpp"
@@ -24,6 +26,7 @@ struct BenchOptions {
   std::string write_packing;
   std::uint64_t seed = 1;
   double skin = 2.5e-4;
+  std::string law = "baseline";
 };
 
 // beta for a restitution coefficient e (full dashpot): e = exp(-pi*beta/sqrt(1-beta^2)).
@@ -56,6 +59,10 @@ int run_bench(const BenchOptions& o) {
   spec.tangential.params.values["mu"] = 0.5;
   spec.damping.params.values["beta_n"] = beta_for_restitution(0.5);
   spec.damping.params.values["beta_s"] = 0.0;
+  if (o.law == "rolling") {
+    spec.rolling.name = "rrlinear";
+    spec.rolling.params.values["mu_r"] = 0.3;
+  }
   const auto model = dem::make_contact_model(spec);
   dem::System sys(model, model);
   sys.set_periodic_cell(packing.size());
@@ -75,8 +82,9 @@ int run_bench(const BenchOptions& o) {
   std::printf("particles: %zu  solid_fraction: %.4f  Z: %.2f  pairs_in_list: %zu\n", n,
               v_solid / sys.cell()->volume(), 2.0 * double(contacts) / double(n),
               sys.pairs().count);
-  std::printf("dt: %.3g s  dt_crit: %.3g s  skin: %.3g m  model: %s\n", sys.dt(),
-              sys.critical_timestep(), sys.skin(), model.description.c_str());
+  std::printf("dt: %.3g s  dt_crit: %.3g s  skin: %.3g m  model: %s (%s)\n", sys.dt(),
+              sys.critical_timestep(), sys.skin(), model.description.c_str(),
+              dem::lane_path_covers(model) ? "lanes" : "one contact at a time");
   const long rebuilds0 = sys.rebuilds();
   const auto t0 = std::chrono::steady_clock::now();
   sys.run(o.steps);
@@ -100,6 +108,8 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--write-packing", o->write_packing, "write the packing used, for the peers");
   cmd->add_option("--seed", o->seed, "seed of the generated packing");
   cmd->add_option("--skin", o->skin, "Verlet skin, m")->check(CLI::PositiveNumber);
+  cmd->add_option("--law", o->law, "contact model: baseline (PFC linear) or rolling (+ rrlinear)")
+      ->check(CLI::IsMember({"baseline", "rolling"}));
   cmd->callback([o] {
     const int rc = run_bench(*o);
     if (rc) throw CLI::RuntimeError(rc);

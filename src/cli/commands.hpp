@@ -7,4 +7,5 @@ void add_bench_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_ensemble_command(CLI::App& app);
 void add_summarize_command(CLI::App& app);
+void add_list_command(CLI::App& app);
 }

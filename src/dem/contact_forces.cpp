@@ -2,11 +2,8 @@
 
 #include <cmath>
 
-#include "dem/models/damping_viscous.hpp"
 #include "dem/models/erased.hpp"
-#include "dem/models/normal_linear.hpp"
-#include "dem/models/rolling_none.hpp"
-#include "dem/models/tangential_coulomb.hpp"
+#include "dem/models/lane_laws.hpp"
 
 namespace liq::dem {
 namespace {
@@ -19,6 +16,37 @@ void with_dashpots(const ContactModel& m, F&& body) {
   else if (nd) body(std::true_type{}, std::false_type{});
   else if (sd) body(std::false_type{}, std::true_type{});
   else body(std::false_type{}, std::false_type{});
+}
+
+// Calls body(law) with the compiled law behind `slot` when it is one of the list's, and says
+// whether it was.
+template <class... Ls, class Base, class F>
+bool visit_law(LawList<Ls...>, const Base* slot, F&& body) {
+  return ([&] {
+    const auto* law = compiled_law<Ls>(slot);
+    if (law) body(*law);
+    return law != nullptr;
+  }() || ...);
+}
+
+// Calls body(laws) with the model's four laws as one compiled Laws<...> when every slot holds a
+// law of its lane list (the product of the lists, expanded here); false otherwise.
+template <class F>
+bool visit_lane_laws(const ContactModel& m, F&& body) {
+  bool ran = false;
+  visit_law(LaneNormalLaws{}, m.normal.get(), [&](const auto& n) {
+    visit_law(LaneDampingLaws{}, m.damping.get(), [&](const auto& d) {
+      visit_law(LaneTangentialLaws{}, m.tangential.get(), [&](const auto& t) {
+        visit_law(LaneRollingLaws{}, m.rolling.get(), [&](const auto& r) {
+          using L = Laws<std::decay_t<decltype(n)>, std::decay_t<decltype(d)>,
+                         std::decay_t<decltype(t)>, std::decay_t<decltype(r)>>;
+          body(L{n, d, t, r});
+          ran = true;
+        });
+      });
+    });
+  });
+  return ran;
 }
 
 auto any_laws(const ContactModel& m) {
@@ -76,6 +104,7 @@ void wall_loop(const L& laws, const KernelContext& ctx, Wall& wall, WallContacts
     wc.fn[k] = o.fn;  // few wall contacts: always kept
     wc.set_overlap(k, d);
     sums.slip += o.slip;
+    sums.rolling_slip += o.rolling_slip;
     const Vec3 F = to_vec3(o.force);
     st.f.set(st.f.vec() - F);
     st.t.set(st.t.vec() - ri * to_vec3(cross(nn, o.tangent)) - to_vec3(o.moment));
@@ -95,22 +124,19 @@ void wall_loop(const L& laws, const KernelContext& ctx, Wall& wall, WallContacts
 
 }  // namespace
 
+bool lane_path_covers(const ContactModel& m) {
+  return visit_lane_laws(m, [](const auto&) {});
+}
+
 void compute_pair_forces(const ContactModel& m, const KernelContext& ctx, PairList& pl,
                          Particles& p, ForceSums& sums) {
-  // Compiled in lanes for the baseline PFC linear model; any other law, one contact at a time
+  // In lanes for every combination of the lane lists; any other law, one contact at a time
   // through its slot interface.
-  const auto* ln = dynamic_cast<const ErasedNormal<LinearNormal>*>(m.normal.get());
-  const auto* vd = dynamic_cast<const ErasedDamping<ViscousDamping>*>(m.damping.get());
-  const auto* ct = dynamic_cast<const ErasedTangential<CoulombTangential>*>(m.tangential.get());
-  const auto* nr = dynamic_cast<const ErasedRolling<NoRolling>*>(m.rolling.get());
   with_dashpots(m, [&](auto nd, auto sd) {
-    if (ln && vd && ct && nr) {
-      const Laws<LinearNormal, ViscousDamping, CoulombTangential, NoRolling> laws{
-          ln->law, vd->law, ct->law, nr->law};
-      pair_kernel<Pack, nd(), sd()>(laws, ctx, pl, p, sums);
-    } else {
+    if (!visit_lane_laws(m, [&](const auto& laws) {
+          pair_kernel<Pack, nd(), sd()>(laws, ctx, pl, p, sums);
+        }))
       pair_kernel<double, nd(), sd()>(any_laws(m), ctx, pl, p, sums);
-    }
   });
 }
 

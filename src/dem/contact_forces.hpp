@@ -10,6 +10,10 @@
 
 namespace liq::dem {
 
+// Whether the four-lane contact loop is compiled for the model's laws (models/lane_laws.hpp);
+// otherwise pairs run one contact at a time, a few times slower.
+bool lane_path_covers(const ContactModel& model);
+
 void compute_pair_forces(const ContactModel& model, const KernelContext& ctx, PairList& pairs,
                          Particles& p, ForceSums& sums);
 

@@ -1,8 +1,18 @@
 #include "dem/contact_model.hpp"
 
+#include <cmath>
+
 #include "dem/error.hpp"
 
 namespace liq::dem {
+
+double NormalSlotLaw::spring_force(const Coeff<double>& c, double overlap) const {
+  ContactState<double> s{};
+  s.c = c;
+  s.overlap = overlap;
+  s.contact_radius = overlap > 0 ? std::sqrt(c.rbar * overlap) : 0.0;
+  return force(s);
+}
 
 PairCoefficients ContactModel::coefficients(double ri, double rj, double mi, double mj) const {
   PairCoefficients c;

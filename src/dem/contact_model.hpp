@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "dem/contact_state.hpp"
 #include "dem/lanes.hpp"
 #include "dem/pair_coefficients.hpp"
 #include "dem/types.hpp"
@@ -26,14 +27,19 @@ struct TangentialResult {
 template <class T>
 struct RollingResult {
   V3<T> moment;  // rolling moment on j, N m
-  T slip;        // rolling-friction work of this step, J
+  T slip;        // rolling-friction work of this step, J (its own ledger channel)
 };
 
+// Every call sees the whole contact state (contact_state.hpp); a law reads what it needs.
 struct NormalSlotLaw {
   virtual ~NormalSlotLaw() = default;
   virtual void fill(PairCoefficients& c) const = 0;
-  virtual double force(const Coeff<double>& c, double overlap) const = 0;   // spring, N
+  virtual double force(const ContactState<double>& s) const = 0;  // spring, N
+  // dFn/dd at overlap d, N/m: the stable step asks it, at the largest overlap it expects.
+  virtual double tangent_stiffness(const Coeff<double>& c, double overlap) const = 0;
   virtual double energy(const Coeff<double>& c, double overlap) const = 0;  // J
+  // The spring force of a contact at rest at this overlap (measurements, the servo), N.
+  double spring_force(const Coeff<double>& c, double overlap) const;
 };
 
 struct DampingSlotLaw {
@@ -41,18 +47,16 @@ struct DampingSlotLaw {
   virtual void fill(PairCoefficients& c) const = 0;
   virtual bool normal_dashpot() const = 0;
   virtual bool shear_dashpot() const = 0;
-  virtual double normal(const Coeff<double>& c, double vn) const = 0;  // dashpot force, N
+  virtual double normal(const ContactState<double>& s) const = 0;  // dashpot force, N
   virtual double clip(double fn_total) const = 0;
-  virtual V3<double> shear(const Coeff<double>& c, const V3<double>& vt) const = 0;  // N
+  virtual V3<double> shear(const ContactState<double>& s) const = 0;  // N
 };
 
 struct TangentialSlotLaw {
   virtual ~TangentialSlotLaw() = default;
   virtual int history_size() const = 0;
   virtual void fill(PairCoefficients& c) const = 0;
-  virtual TangentialResult<double> compute(const Coeff<double>& c, double fn_spring,
-                                           const V3<double>& n, const V3<double>& dus,
-                                           double twist, double* h) const = 0;
+  virtual TangentialResult<double> compute(const ContactState<double>& s, double* h) const = 0;
   virtual double energy(const Coeff<double>& c, const double* h) const = 0;
 };
 
@@ -60,11 +64,8 @@ struct RollingSlotLaw {
   virtual ~RollingSlotLaw() = default;
   virtual int history_size() const = 0;
   virtual void fill(PairCoefficients& c) const = 0;
-  // dtheta: rotation of j relative to i this step, (w_j - w_i)*dt (rad); the law takes the
-  // part it resists (e.g. the tangent-plane, rolling part).
-  virtual RollingResult<double> compute(const Coeff<double>& c, double fn_spring,
-                                        const V3<double>& n, const V3<double>& dtheta,
-                                        double* h) const = 0;
+  // The law takes the part of s.dtheta it resists (e.g. the tangent-plane, rolling part).
+  virtual RollingResult<double> compute(const ContactState<double>& s, double* h) const = 0;
   virtual double energy(const Coeff<double>& c, const double* h) const = 0;
 };
 

@@ -31,6 +31,7 @@ struct KernelContext {
 
 struct ForceSums {
   double slip = 0;                     // J, this step
+  double rolling_slip = 0;             // J, this step
   bool has_virial = false;             // virial below was accumulated this step
   Mat3 virial = Mat3::Zero();          // sum over contacts of F_a l_b, N m
   Vec3 dashpot_virial = Vec3::Zero();  // diagonal of the same sum for dashpot forces only
@@ -39,34 +40,43 @@ struct ForceSums {
 // Forwarders that reach a law through its slot interface (one contact at a time), for laws the
 // dispatcher has no compiled instance of.
 struct AnyNormal {
+  static constexpr bool kReadsContactRadius = true;
   const NormalSlotLaw* law;
-  double force(const Coeff<double>& c, double d) const { return law->force(c, d); }
+  double force(const ContactState<double>& s) const { return law->force(s); }
+  double tangent_stiffness(const Coeff<double>& c, double d) const {
+    return law->tangent_stiffness(c, d);
+  }
 };
 struct AnyDamping {
   const DampingSlotLaw* law;
-  double normal(const Coeff<double>& c, double vn) const { return law->normal(c, vn); }
+  double normal(const ContactState<double>& s) const { return law->normal(s); }
   double clip(double fn) const { return law->clip(fn); }
-  V3<double> shear(const Coeff<double>& c, const V3<double>& vt) const {
-    return law->shear(c, vt);
-  }
+  V3<double> shear(const ContactState<double>& s) const { return law->shear(s); }
 };
 struct AnyTangential {
   const TangentialSlotLaw* law;
   int history_size() const { return law->history_size(); }
-  TangentialResult<double> compute(const Coeff<double>& c, double fn, const V3<double>& n,
-                                   const V3<double>& dus, double twist, double* h) const {
-    return law->compute(c, fn, n, dus, twist, h);
+  TangentialResult<double> compute(const ContactState<double>& s, double* h) const {
+    return law->compute(s, h);
   }
 };
 struct AnyRolling {
   static constexpr bool kActive = true;
   const RollingSlotLaw* law;
   int history_size() const { return law->history_size(); }
-  RollingResult<double> compute(const Coeff<double>& c, double fn, const V3<double>& n,
-                                const V3<double>& dtheta, double* h) const {
-    return law->compute(c, fn, n, dtheta, h);
+  RollingResult<double> compute(const ContactState<double>& s, double* h) const {
+    return law->compute(s, h);
   }
 };
+
+// Whether a law reads ContactState::contact_radius (a sqrt per contact, skipped otherwise).
+template <class Law>
+constexpr bool reads_contact_radius() {
+  if constexpr (requires { Law::kReadsContactRadius; })
+    return Law::kReadsContactRadius;
+  else
+    return false;
+}
 
 template <class N, class D, class Tg, class R>
 struct Laws {  // copies: laws are small value types
@@ -75,6 +85,8 @@ struct Laws {  // copies: laws are small value types
   D damping;
   Tg tangential;
   R rolling;
+  static constexpr bool kContactRadius = reads_contact_radius<N>() || reads_contact_radius<D>() ||
+                                         reads_contact_radius<Tg>() || reads_contact_radius<R>();
   // History values per contact, known at compile time for concrete laws (-1: ask at run time).
   static constexpr int static_history() {
     if constexpr (requires { std::integral_constant<int, Tg::history_size()>{}; } &&
@@ -93,7 +105,8 @@ struct ContactOut {
   V3<T> dash;        // dashpot part of `force`, N
   V3<T> dash_shear;  // shear dashpot force, N
   T fn;              // total normal force along n, N
-  T slip;            // J
+  T slip;            // friction work, J
+  T rolling_slip;    // rolling-friction work, J
 };
 
 // One contact (or a pack of them) given its geometry: overlap d > 0 where `touch`, unit
@@ -106,27 +119,44 @@ LIQ_INLINE ContactOut<T> contact_response(const Lw& laws, const Coeff<T>& c, con
                                       const MaskOf<T>& touch) {
   const T zero = splat<T>(0);
   ContactOut<T> o;
-  const T vn = dot(vrel, n);
-  const V3<T> vt = vrel - vn * n;
-  const T fs = laws.normal.force(c, d);
+  ContactState<T> s;
+  s.c = c;
+  s.overlap = d;
+  s.n = n;
+  s.dt = dt;
+  s.vn = dot(vrel, n);
+  s.vt = vrel - s.vn * n;
+  s.dus = dt * s.vt;
+  s.twist = (0.5 * dt) * dot(spin_sum, n);
+  s.dtheta = dt * dspin;
+  s.contact_radius = zero;
+  if constexpr (Lw::kContactRadius) s.contact_radius = lane_sqrt(c.rbar * d);
+  s.fn_spring = laws.normal.force(s);
+  s.kn_tangent = laws.normal.tangent_stiffness(c, d);
+  const T fs = s.fn_spring;
   T fn = fs;
-  if constexpr (kNormalDash) fn = laws.damping.clip(fs + laws.damping.normal(c, vn));
-  const auto tg = laws.tangential.compute(c, fs, n, dt * vt, (0.5 * dt) * dot(spin_sum, n), h);
+  if constexpr (kNormalDash) fn = laws.damping.clip(fs + laws.damping.normal(s));
+  const auto tg = laws.tangential.compute(s, h);
   V3<T> tangent = tg.fs;
   o.dash_shear = zero3<T>();
   if constexpr (kShearDash) {
-    o.dash_shear = select(tg.sliding, zero3<T>(), laws.damping.shear(c, vt));
+    o.dash_shear = select(tg.sliding, zero3<T>(), laws.damping.shear(s));
     tangent = tangent + o.dash_shear;
   }
-  const auto ro = laws.rolling.compute(c, fs, n, dt * dspin, h + laws.tangential.history_size());
+  o.moment = zero3<T>();
+  o.rolling_slip = zero;
+  if constexpr (Lw::Rolling::kActive) {
+    const auto ro = laws.rolling.compute(s, h + laws.tangential.history_size());
+    o.moment = select(touch, ro.moment, zero3<T>());
+    o.rolling_slip = touch ? ro.slip : zero;
+  }
   for (int q = 0; q < history_size; ++q) h[q] = touch ? h[q] : zero;
   o.fn = touch ? fn : zero;
   o.tangent = select(touch, tangent, zero3<T>());
-  o.moment = select(touch, ro.moment, zero3<T>());
   o.dash_shear = select(touch, o.dash_shear, zero3<T>());
   o.force = o.fn * n + o.tangent;
   o.dash = (o.fn - (touch ? fs : zero)) * n + o.dash_shear;
-  o.slip = touch ? tg.slip + ro.slip : zero;
+  o.slip = touch ? tg.slip : zero;
   return o;
 }
 
@@ -224,7 +254,7 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
   const bool deforming = ctx.rate.any();
   const V3<T> rate = splat3<T>(ctx.rate), L = splat3<T>(ctx.L);
   const double dt = ctx.dt;
-  T slip = zero;
+  T slip = zero, rolling_slip = zero;
   T vir[9] = {zero, zero, zero, zero, zero, zero, zero, zero, zero};
   V3<T> dvir = zero3<T>();
 
@@ -286,6 +316,7 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
     store_lanes(&B.overlap[q], d);
     if (ctx.contact_forces) store_lanes(&pl.fn[k], o.fn);
     slip = slip + o.slip;
+    if constexpr (Lw::Rolling::kActive) rolling_slip = rolling_slip + o.rolling_slip;
 
     // Scatter: force on j, its reaction on i; torques from the tangential force and the rolling
     // moment; dashpot forces for the ledger. One transpose per quantity, then one pass per lane.
@@ -303,6 +334,7 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
     }
   }
   sums.slip += sum_lanes(slip);
+  if constexpr (Lw::Rolling::kActive) sums.rolling_slip += sum_lanes(rolling_slip);
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) sums.virial(a, b) += sum_lanes(vir[3 * a + b]);
   sums.dashpot_virial += Vec3(sum_lanes(dvir.x), sum_lanes(dvir.y), sum_lanes(dvir.z));

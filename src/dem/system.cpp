@@ -135,7 +135,7 @@ void System::rebuild() {
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_build_[w] = wall_offset(walls_[w]);
 
   dt_crit_ = stable_timestep(particles_, pairs_, wall_contacts_, walls_,
-                             cell_ ? cell_->L : Vec3::Zero(), particle_model_, wall_model_);
+                             cell_ ? cell_->L : Vec3::Zero(), particle_model_, wall_model_, skin_);
   if (policy_.fixed > 0) {
     if (policy_.fixed > dt_crit_)
       throw Error("configured dt = " + num(policy_.fixed) +
@@ -245,6 +245,7 @@ void System::advance() {
 
   ledger_.kinetic = out.kinetic;
   ledger_.slip += sums_.slip;
+  ledger_.rolling_slip += sums_.rolling_slip;
   ledger_.damping_local += out.local_absorbed;
   ledger_.damping_dashpot += -out.dashpot_power * dt - dash_boundary;
   ledger_.boundary_work += work;

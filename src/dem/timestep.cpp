@@ -8,9 +8,14 @@ namespace liq::dem {
 
 double stable_timestep(const Particles& p, const PairList& pl, const std::vector<WallContacts>& wc,
                        const std::vector<Wall>& walls, const Vec3& L, const ContactModel& pm,
-                       const ContactModel& wm) {
+                       const ContactModel& wm, double margin) {
   const std::size_t n = p.size();
   std::vector<double> k_trans(n, 0.0), k_rot(n, 0.0);
+  // The normal law's tangent stiffness at the overlap plus the margin: a stiffening law (Hertz)
+  // may not outgrow the step before the next list build.
+  auto kn_at = [&](const ContactModel& m, const PairCoefficients& c, double d) {
+    return m.normal->tangent_stiffness(coeff_of(c), d + margin);
+  };
   auto add = [&](std::size_t i, double kn, double ks, double kr) {
     k_trans[i] += kn + ks;
     k_rot[i] += ks * p.radius(i) * p.radius(i) + kr;
@@ -18,11 +23,12 @@ double stable_timestep(const Particles& p, const PairList& pl, const std::vector
   for (std::size_t k = 0; k < pl.count; ++k) {
     const std::uint32_t i = pl.i(k), j = pl.j(k);
     const double rs = p.radius(i) + p.radius(j);
-    if ((p.position(j) + pl.image(k).cwiseProduct(L) - p.position(i)).squaredNorm() >= rs * rs)
-      continue;
+    const double r2 = (p.position(j) + pl.image(k).cwiseProduct(L) - p.position(i)).squaredNorm();
+    if (r2 >= rs * rs) continue;
     const PairCoefficients c = pl.coefficients(k);
-    add(i, c.kn, c.ks, c.kr);
-    add(j, c.kn, c.ks, c.kr);
+    const double kn = kn_at(pm, c, rs - std::sqrt(r2));
+    add(i, kn, c.ks, c.kr);
+    add(j, kn, c.ks, c.kr);
   }
   for (std::size_t w = 0; w < wc.size(); ++w)
     for (std::size_t k = 0; k < wc[w].count; ++k) {
@@ -37,18 +43,20 @@ double stable_timestep(const Particles& p, const PairList& pl, const std::vector
       }
       if (d > 0) {
         const PairCoefficients c = wc[w].coefficients(k);
-        add(i, c.kn, c.ks, c.kr);
+        add(i, kn_at(wm, c, d), c.ks, c.kr);
       }
     }
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     if (k_trans[i] == 0.0) {
-      PairCoefficients c = pm.coefficients(p.radius(i), p.radius(i), p.m[i], p.m[i]);
+      const PairCoefficients c = pm.coefficients(p.radius(i), p.radius(i), p.m[i], p.m[i]);
+      double kn = kn_at(pm, c, 0.0), ks = c.ks, kr = c.kr;
       if (!walls.empty()) {
         const PairCoefficients cw = wm.coefficients(p.radius(i), 0.0, p.m[i], 0.0);
-        if (cw.kn + cw.ks > c.kn + c.ks) c = cw;
+        const double knw = kn_at(wm, cw, 0.0);
+        if (knw + cw.ks > kn + ks) kn = knw, ks = cw.ks, kr = cw.kr;
       }
-      add(i, c.kn, c.ks, c.kr);
+      add(i, kn, ks, kr);
     }
     dt = std::min(dt, std::sqrt(p.m[i] / k_trans[i]));
     if (k_rot[i] > 0) dt = std::min(dt, std::sqrt(1.0 / (p.inv_I[i] * k_rot[i])));

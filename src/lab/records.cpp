@@ -44,6 +44,7 @@ const std::vector<Field>& state_fields() {
       {"energy_strain", "J", &R::e_strain},
       {"energy_kinetic", "J", &R::e_kinetic},
       {"energy_slip", "J", &R::e_slip},
+      {"energy_rolling_slip", "J", &R::e_rolling_slip},
       {"energy_damping_dashpot", "J", &R::e_damping_dashpot},
       {"energy_damping_local", "J", &R::e_damping_local},
       {"energy_boundary", "J", &R::e_boundary},
@@ -83,6 +84,7 @@ void measure_state(const TriaxialCell& cell, const std::vector<measure::Measurem
   r.e_strain = l.strain;
   r.e_kinetic = l.kinetic;
   r.e_slip = l.slip;
+  r.e_rolling_slip = l.rolling_slip;
   r.e_damping_dashpot = l.damping_dashpot;
   r.e_damping_local = l.damping_local;
   r.e_boundary = l.boundary_work;

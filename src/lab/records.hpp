@@ -28,7 +28,7 @@ struct StateRecord {
   // (contact and force anisotropy together), not the normal-force anisotropy.
   double force_l1 = 0, force_l2 = 0, force_l3 = 0, force_anisotropy = 0, force_ac = 0;
   double force_an = 0;  // normal-force anisotropy a_n (Ouadfel & Rothenburg; force_anisotropy.hpp)
-  double e_strain = 0, e_kinetic = 0, e_slip = 0, e_damping_dashpot = 0, e_damping_local = 0,
+  double e_strain = 0, e_kinetic = 0, e_slip = 0, e_rolling_slip = 0, e_damping_dashpot = 0, e_damping_local = 0,
          e_boundary = 0;  // J, ledger since the end of preparation
   double unbalanced = 0;  // unbalanced-force ratio
   double inertial = 0;    // inertial number

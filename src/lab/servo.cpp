@@ -45,7 +45,7 @@ double unbalanced_ratio(const dem::System& s) {
   long c = 0;
   for (std::size_t k = 0; k < pl.count; ++k)
     if (pl.touching(k)) {
-      f += normal.force(dem::coeff_of(pl.coefficients(k)), pl.overlap(k));
+      f += normal.spring_force(dem::coeff_of(pl.coefficients(k)), pl.overlap(k));
       ++c;
     }
   return c && f > 0 ? s.mean_unbalanced_force() / (f / double(c)) : 0.0;

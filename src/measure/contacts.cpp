@@ -17,7 +17,7 @@ std::vector<Contact> current_contacts(const dem::System& s, bool with_walls) {
     c.j = pl.j(k);
     c.l = p.position(pl.j(k)) + pl.image(k).cwiseProduct(L) - p.position(c.i);
     c.n = c.l.normalized();
-    c.fn = normal.force(dem::coeff_of(pl.coefficients(k)), pl.overlap(k));
+    c.fn = normal.spring_force(dem::coeff_of(pl.coefficients(k)), pl.overlap(k));
     out.push_back(c);
   }
   if (!with_walls) return out;
@@ -36,7 +36,7 @@ std::vector<Contact> current_contacts(const dem::System& s, bool with_walls) {
         c.n = dem::Vec3(x.x() - cy.centre.x(), x.y() - cy.centre.y(), 0).normalized();
       }
       c.l = (p.radius(c.i) - 0.5 * wc.overlap(k)) * c.n;
-      c.fn = wnormal.force(dem::coeff_of(wc.coefficients(k)), wc.overlap(k));
+      c.fn = wnormal.spring_force(dem::coeff_of(wc.coefficients(k)), wc.overlap(k));
       out.push_back(c);
     }
   }

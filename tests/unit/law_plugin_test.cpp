@@ -37,9 +37,8 @@ struct TestRolling {
   double kr;
   void fill(dem::PairCoefficients& c) const { c.kr = kr; }
   template <class T>
-  dem::RollingResult<T> compute(const Coeff<T>& c, const T&, const V3<T>&, const V3<T>& dtheta,
-                                T* h) const {
-    const V3<T> m = V3<T>{h[0], h[1], h[2]} - c.kr * dtheta;  // moment on j
+  dem::RollingResult<T> compute(const dem::ContactState<T>& s, T* h) const {
+    const V3<T> m = V3<T>{h[0], h[1], h[2]} - s.c.kr * s.dtheta;  // moment on j
     h[0] = m.x;
     h[1] = m.y;
     h[2] = m.z;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/lanes.hpp"
+#include "dem/contact_state.hpp"
 #include "dem/models/law_params.hpp"
 #include "dem/pair_coefficients.hpp"
 
@@ -39,12 +40,12 @@ struct ViscousDamping {
     c.cs = 2.0 * beta_s * std::sqrt(c.mstar * c.ks);
   }
   template <class T>
-  LIQ_INLINE static T normal(const Coeff<T>& c, const T& vn) {
-    return -c.cn * vn;
+  LIQ_INLINE static T normal(const ContactState<T>& s) {
+    return -s.c.cn * s.vn;
   }
   template <class T>
-  LIQ_INLINE static V3<T> shear(const Coeff<T>& c, const V3<T>& vt) {
-    return -c.cs * vt;
+  LIQ_INLINE static V3<T> shear(const ContactState<T>& s) {
+    return -s.c.cs * s.vt;
   }
   // Total normal force after the mode's clip.
   template <class T>

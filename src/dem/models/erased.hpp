@@ -3,6 +3,7 @@
 // interfaces of contact_model.hpp, instantiated for one contact (double). The contact loop
 // recognises these adapters and calls the concrete law directly, in lanes.
 #include <memory>
+#include <type_traits>
 
 #include "dem/contact_model.hpp"
 #include "dem/models/law_params.hpp"
@@ -14,7 +15,10 @@ struct ErasedNormal final : NormalSlotLaw {
   Law law;
   explicit ErasedNormal(const Law& l) : law(l) {}
   void fill(PairCoefficients& c) const override { law.fill(c); }
-  double force(const Coeff<double>& c, double d) const override { return law.force(c, d); }
+  double force(const ContactState<double>& s) const override { return law.force(s); }
+  double tangent_stiffness(const Coeff<double>& c, double d) const override {
+    return law.tangent_stiffness(c, d);
+  }
   double energy(const Coeff<double>& c, double d) const override { return law.energy(c, d); }
 };
 
@@ -25,11 +29,9 @@ struct ErasedDamping final : DampingSlotLaw {
   void fill(PairCoefficients& c) const override { law.fill(c); }
   bool normal_dashpot() const override { return law.normal_dashpot(); }
   bool shear_dashpot() const override { return law.shear_dashpot(); }
-  double normal(const Coeff<double>& c, double vn) const override { return law.normal(c, vn); }
+  double normal(const ContactState<double>& s) const override { return law.normal(s); }
   double clip(double fn) const override { return law.clip(fn); }
-  V3<double> shear(const Coeff<double>& c, const V3<double>& vt) const override {
-    return law.shear(c, vt);
-  }
+  V3<double> shear(const ContactState<double>& s) const override { return law.shear(s); }
 };
 
 template <class Law>
@@ -38,9 +40,8 @@ struct ErasedTangential final : TangentialSlotLaw {
   explicit ErasedTangential(const Law& l) : law(l) {}
   int history_size() const override { return law.history_size(); }
   void fill(PairCoefficients& c) const override { law.fill(c); }
-  TangentialResult<double> compute(const Coeff<double>& c, double fn, const V3<double>& n,
-                                   const V3<double>& dus, double twist, double* h) const override {
-    return law.compute(c, fn, n, dus, twist, h);
+  TangentialResult<double> compute(const ContactState<double>& s, double* h) const override {
+    return law.compute(s, h);
   }
   double energy(const Coeff<double>& c, const double* h) const override {
     return law.energy(c, h);
@@ -53,9 +54,8 @@ struct ErasedRolling final : RollingSlotLaw {
   explicit ErasedRolling(const Law& l) : law(l) {}
   int history_size() const override { return law.history_size(); }
   void fill(PairCoefficients& c) const override { law.fill(c); }
-  RollingResult<double> compute(const Coeff<double>& c, double fn, const V3<double>& n,
-                                const V3<double>& dtheta, double* h) const override {
-    return law.compute(c, fn, n, dtheta, h);
+  RollingResult<double> compute(const ContactState<double>& s, double* h) const override {
+    return law.compute(s, h);
   }
   double energy(const Coeff<double>& c, const double* h) const override {
     return law.energy(c, h);
@@ -73,6 +73,24 @@ auto make_erased(const Law& law) {
         std::make_shared<const ErasedTangential<Law>>(law));
   else
     return std::shared_ptr<const RollingSlotLaw>(std::make_shared<const ErasedRolling<Law>>(law));
+}
+
+}  // namespace liq::dem
+
+namespace liq::dem {
+
+// The adapter type of a law in its slot, and the law behind an interface pointer when it is
+// that adapter (the contact loop's way to reach a compiled law).
+template <class Law>
+using ErasedOf = std::conditional_t<
+    Law::kSlot == Slot::normal, ErasedNormal<Law>,
+    std::conditional_t<Law::kSlot == Slot::damping, ErasedDamping<Law>,
+                       std::conditional_t<Law::kSlot == Slot::tangential, ErasedTangential<Law>,
+                                          ErasedRolling<Law>>>>;
+template <class Law, class Base>
+const Law* compiled_law(const Base* slot) {
+  const auto* e = dynamic_cast<const ErasedOf<Law>*>(slot);
+  return e ? &e->law : nullptr;
 }
 
 }  // namespace liq::dem

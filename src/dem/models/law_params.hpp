@@ -20,6 +20,11 @@ struct ParamInfo {
   double default_value = 0;
   bool required = false;
   std::string doc;
+  // The physically plausible range, narrower than the valid one, that calibration and the loop
+  // search; NaN for a parameter that is set, not estimated (e.g. a stiffness given by a test).
+  double prior_lo = std::numeric_limits<double>::quiet_NaN();
+  double prior_hi = std::numeric_limits<double>::quiet_NaN();
+  bool has_prior() const { return prior_lo == prior_lo; }
 };
 
 struct OptionInfo {

@@ -8,6 +8,7 @@
 // Limits: no stress dependence of stiffness (that is the Hertz-Mindlin law's job).
 #include <vector>
 
+#include "dem/contact_state.hpp"
 #include "dem/models/law_params.hpp"
 #include "dem/pair_coefficients.hpp"
 
@@ -28,8 +29,12 @@ struct LinearNormal {
 
   void fill(PairCoefficients& c) const { c.kn = kn > 0 ? kn : 2.0 * E_c * c.rbar; }
   template <class T>
-  LIQ_INLINE static T force(const Coeff<T>& c, const T& d) {
-    return c.kn * d;
+  LIQ_INLINE static T force(const ContactState<T>& s) {
+    return s.c.kn * s.overlap;
+  }
+  template <class T>
+  LIQ_INLINE static T tangent_stiffness(const Coeff<T>& c, const T&) {
+    return c.kn;
   }
   template <class T>
   LIQ_INLINE static T energy(const Coeff<T>& c, const T& d) {

@@ -21,7 +21,7 @@ struct NoRolling {
 
   void fill(PairCoefficients& c) const { c.kr = 0; }
   template <class T>
-  LIQ_INLINE RollingResult<T> compute(const Coeff<T>&, const T&, const V3<T>&, const V3<T>&, T*) const {
+  LIQ_INLINE RollingResult<T> compute(const ContactState<T>&, T*) const {
     return {zero3<T>(), splat<T>(0)};
   }
   template <class T>

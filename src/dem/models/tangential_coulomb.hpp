@@ -13,6 +13,7 @@
 #include "dem/contact_model.hpp"
 #include "dem/lanes.hpp"
 #include "dem/models/law_params.hpp"
+#include "dem/models/tangent_plane.hpp"
 #include "dem/pair_coefficients.hpp"
 
 namespace liq::dem {
@@ -36,25 +37,12 @@ struct CoulombTangential {
   void fill(PairCoefficients& c) const { c.ks = ks > 0 ? ks : c.kn / kappa; }
 
   template <class T>
-  LIQ_INLINE TangentialResult<T> compute(const Coeff<T>& c, const T& fn_spring, const V3<T>& n,
-                              const V3<T>& dus, const T& twist, T* h) const {
+  LIQ_INLINE TangentialResult<T> compute(const ContactState<T>& s, T* h) const {
     const T zero = splat<T>(0), one = splat<T>(1);
-    V3<T> fs{h[0], h[1], h[2]};
-    const T old2 = dot(fs, fs);
-    // Rotate into the new tangent plane, keeping the magnitude (a rotation, not a loss).
-    fs = fs - dot(fs, n) * n;
-    fs = fs + twist * cross(n, fs);
-    const T new2 = dot(fs, fs);
-    // Rescale to the old magnitude: sqrt(1 + e) with e = old2/new2 - 1 of order (w*dt)^2, by
-    // its series, exact to round-off (error e^3/16 < 1e-16) while |e| < 1e-5, else sqrt.
-    const auto rotated = new2 > zero;  // no history: nothing to rescale
-    const T e = rotated ? old2 / (rotated ? new2 : one) - one : zero;
-    T rescale = one + e * (0.5 - 0.125 * e);
-    const auto big = (e > splat<T>(1e-5)) | (e < splat<T>(-1e-5));
-    if (any_lane(big)) rescale = big ? lane_sqrt(one + e) : rescale;
-    fs = rescale * fs;
-    const V3<T> trial = fs - c.ks * dus;
-    const T limit = mu * fn_spring;
+    const Coeff<T>& c = s.c;
+    const V3<T> fs = rotate_into_tangent_plane(V3<T>{h[0], h[1], h[2]}, s.n, s.twist);
+    const V3<T> trial = fs - c.ks * s.dus;
+    const T limit = mu * s.fn_spring;
     const T f2 = dot(trial, trial);
     TangentialResult<T> out;
     out.sliding = f2 > limit * limit;
