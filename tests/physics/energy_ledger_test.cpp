@@ -5,7 +5,8 @@
 // whole-step velocities (exact for the central-difference update) and slip as the elastic energy
 // removed by the Coulomb cap, so what remains is the integrator's own O(dt^2) error; 0.5% is
 // the bound. Cases: a periodic cell under unequal strain rates (dashpots, friction; then
-// local damping too) and walls (a box with a moving plate; a cylinder whose radius shrinks).
+// local damping too; then rolling resistance, whose moment-limit work is its own channel) and
+// walls (a box with a moving plate; a cylinder whose radius shrinks).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,16 +32,18 @@ io::SpherePacking packing(double fraction) {
 void expect_balanced(const dem::System& s, const char* what) {
   const auto l = s.ledger();
   const double rel = std::abs(l.balance_error()) / l.boundary_work_abs;
-  std::printf("%-34s W=%.4g |dW|=%.4g dKE=%.3g dU=%.4g slip=%.4g dash=%.4g local=%.4g err=%.2e\n",
-              what, l.boundary_work, l.boundary_work_abs, l.kinetic - l.kinetic0,
-              l.strain - l.strain0, l.slip, l.damping_dashpot, l.damping_local, rel);
+  std::printf(
+      "%-34s W=%.4g |dW|=%.4g dKE=%.3g dU=%.4g slip=%.4g roll=%.4g dash=%.4g local=%.4g "
+      "err=%.2e\n",
+      what, l.boundary_work, l.boundary_work_abs, l.kinetic - l.kinetic0, l.strain - l.strain0,
+      l.slip, l.rolling_slip, l.damping_dashpot, l.damping_local, rel);
   EXPECT_GT(l.boundary_work_abs, 0);
   EXPECT_LT(rel, 0.005) << what;
 }
 
-void periodic_case(double alpha, const char* what) {
+void periodic_case(double alpha, const char* what, double mu_r = -1) {
   const auto pk = packing(0.62);
-  const auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full"});
+  const auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full", mu_r});
   dem::System s(model, model);
   s.set_periodic_cell(pk.size());
   for (std::size_t i = 0; i < pk.r.size(); ++i) s.add_particle(pk.x[i] - pk.lo, pk.r[i], 2640);
@@ -57,10 +60,14 @@ void periodic_case(double alpha, const char* what) {
   expect_balanced(s, what);
   EXPECT_GT(s.ledger().slip, 0);
   EXPECT_GT(s.ledger().damping_dashpot, 0);
+  if (mu_r >= 0) EXPECT_GT(s.ledger().rolling_slip, 0) << "no contact reached its moment limit";
 }
 
 TEST(EnergyLedger, PeriodicCellDashpotsAndFriction) { periodic_case(0.0, "periodic, dashpots+friction"); }
 TEST(EnergyLedger, PeriodicCellAllDamping) { periodic_case(0.7, "periodic, dashpots+local+friction"); }
+TEST(EnergyLedger, PeriodicCellRollingResistance) {
+  periodic_case(0.0, "periodic, dashpots+friction+rrlinear", 0.1);
+}
 
 TEST(EnergyLedger, WallsBoxAndCylinder) {
   const auto pk = packing(0.30);  // loose: the walls squeeze it into a loaded specimen

@@ -12,6 +12,7 @@ namespace liq::test {
 struct LinearSpec {
   double kn = 1e6, ks = 1e6, mu = 0.5, beta_n = 0, beta_s = 0;
   std::string mode = "full";
+  double mu_r = -1;  // >= 0: PFC rrlinear rolling resistance with this mu_r; < 0: none
 };
 
 inline dem::ContactModel linear_model(const LinearSpec& s) {
@@ -22,6 +23,10 @@ inline dem::ContactModel linear_model(const LinearSpec& s) {
   spec.damping.params.values["beta_n"] = s.beta_n;
   spec.damping.params.values["beta_s"] = s.beta_s;
   spec.damping.params.options["mode"] = s.mode;
+  if (s.mu_r >= 0) {
+    spec.rolling.name = "rrlinear";
+    spec.rolling.params.values["mu_r"] = s.mu_r;
+  }
   return dem::make_contact_model(spec);
 }
 

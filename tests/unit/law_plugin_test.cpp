@@ -10,7 +10,9 @@
 
 #include <cmath>
 
+#include "dem/contact_forces.hpp"
 #include "dem/models/normal_linear.hpp"
+#include "dem/models/rolling_linear.hpp"
 #include "dem/models/registry.hpp"
 #include "lab/dense_packing.hpp"
 #include "support/dem_fixtures.hpp"
@@ -24,6 +26,11 @@ using dem::Vec3;
 struct LinearCopy : dem::LinearNormal {
   static constexpr const char* kName = "linear_copy";
   using dem::LinearNormal::LinearNormal;
+};
+
+struct RollingCopy : dem::LinearRolling {
+  static constexpr const char* kName = "rrlinear_copy";
+  using dem::LinearRolling::LinearRolling;
 };
 
 struct TestRolling {
@@ -50,7 +57,8 @@ struct TestRolling {
   }
 };
 
-const bool registered = dem::register_law<LinearCopy>() && dem::register_law<TestRolling>();
+const bool registered = dem::register_law<LinearCopy>() && dem::register_law<TestRolling>() &&
+                        dem::register_law<RollingCopy>();
 
 dem::ContactModel model(const std::string& normal, const std::string& rolling, double kr = 0) {
   dem::ContactModelSpec spec;
@@ -62,38 +70,68 @@ dem::ContactModel model(const std::string& normal, const std::string& rolling, d
   spec.damping.params.values["beta_s"] = 0.1;
   spec.rolling.name = rolling;
   if (rolling == "test_rolling") spec.rolling.params.values["kr"] = kr;
+  if (rolling.starts_with("rrlinear")) spec.rolling.params.values["mu_r"] = 0.05;
   return dem::make_contact_model(spec);
+}
+
+// Forces and torques on every particle of a sheared periodic packing after 300 steps.
+std::vector<Vec3> sheared_packing_loads(const dem::ContactModel& m) {
+  lab::DensePackingSpec spec;
+  spec.particles = 300;
+  static const auto pk = lab::make_dense_packing(spec, nullptr);
+  dem::System s(m, m);
+  s.set_periodic_cell(pk.size());
+  for (std::size_t i = 0; i < pk.r.size(); ++i) s.add_particle(pk.x[i] - pk.lo, pk.r[i], 2640);
+  s.set_resort_interval(0);  // keep indices comparable
+  s.prepare();
+  for (int k = 0; k < 300; ++k) {
+    s.cell()->rate = Vec3(-300.0, 150.0, 150.0);
+    s.step();
+  }
+  s.compute_forces();
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < s.particles().size(); ++i) out.push_back(s.particles().force(i));
+  for (std::size_t i = 0; i < s.particles().size(); ++i) out.push_back(s.particles().torque(i));
+  return out;
+}
+
+// Largest difference between two load sets, relative to the largest force (first half) and
+// torque (second half).
+void expect_same_loads(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  const std::size_t n = a.size() / 2;
+  for (std::size_t half = 0; half < 2; ++half) {
+    double scale = 0, diff = 0;
+    for (std::size_t i = half * n; i < (half + 1) * n; ++i) {
+      scale = std::max(scale, a[i].norm());
+      diff = std::max(diff, (a[i] - b[i]).norm());
+    }
+    EXPECT_GT(scale, 0);
+    EXPECT_LT(diff, 1e-9 * scale) << (half ? "torques" : "forces");
+  }
 }
 
 TEST(LawPlugin, GenericPathMatchesTheLanePath) {
   ASSERT_TRUE(registered);
-  lab::DensePackingSpec spec;
-  spec.particles = 300;
-  const auto pk = lab::make_dense_packing(spec, nullptr);
-  auto run = [&](const dem::ContactModel& m) {
-    dem::System s(m, m);
-    s.set_periodic_cell(pk.size());
-    for (std::size_t i = 0; i < pk.r.size(); ++i) s.add_particle(pk.x[i] - pk.lo, pk.r[i], 2640);
-    s.set_resort_interval(0);  // keep indices comparable
-    s.prepare();
-    for (int k = 0; k < 300; ++k) {
-      s.cell()->rate = Vec3(-300.0, 150.0, 150.0);
-      s.step();
-    }
-    s.compute_forces();
-    std::vector<Vec3> f;
-    for (std::size_t i = 0; i < s.particles().size(); ++i) f.push_back(s.particles().force(i));
-    return f;
-  };
-  const auto fast = run(model("linear", "none"));
-  const auto generic = run(model("linear_copy", "none"));
-  double scale = 0, diff = 0;
-  for (std::size_t i = 0; i < fast.size(); ++i) {
-    scale = std::max(scale, fast[i].norm());
-    diff = std::max(diff, (fast[i] - generic[i]).norm());
-  }
-  EXPECT_GT(scale, 0);
-  EXPECT_LT(diff, 1e-9 * scale);
+  expect_same_loads(sheared_packing_loads(model("linear", "none")),
+                    sheared_packing_loads(model("linear_copy", "none")));
+}
+
+TEST(LawPlugin, RollingResistanceRunsInLanesAsOneContactAtATime) {
+  // rrlinear is in the lane lists (models/lane_laws.hpp); its copy under another name is not,
+  // so it runs through the slot interfaces: same physics, so the same loads to round-off.
+  ASSERT_TRUE(registered);
+  const auto lanes = model("linear", "rrlinear");
+  const auto scalar = model("linear", "rrlinear_copy");
+  EXPECT_TRUE(dem::lane_path_covers(lanes));
+  EXPECT_FALSE(dem::lane_path_covers(scalar));
+  const auto a = sheared_packing_loads(lanes), b = sheared_packing_loads(scalar);
+  expect_same_loads(a, b);
+  // And the rolling moments act: the torques differ from the packing without them.
+  const auto none = sheared_packing_loads(model("linear", "none"));
+  double change = 0;
+  for (std::size_t i = a.size() / 2; i < a.size(); ++i) change += (a[i] - none[i]).norm();
+  EXPECT_GT(change, 0);
 }
 
 TEST(LawPlugin, RollingLawFromItsOwnFileActs) {
