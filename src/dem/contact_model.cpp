@@ -18,6 +18,7 @@ PairCoefficients ContactModel::coefficients(double ri, double rj, double mi, dou
   PairCoefficients c;
   c.rbar = rj > 0 ? ri * rj / (ri + rj) : ri;
   c.mstar = mj > 0 ? mi * mj / (mi + mj) : mi;
+  c.rigid_partner = rj == 0;
   normal->fill(c);
   tangential->fill(c);
   damping->fill(c);
@@ -27,7 +28,7 @@ PairCoefficients ContactModel::coefficients(double ri, double rj, double mi, dou
 
 double ContactModel::energy(const PairCoefficients& pc, double overlap, const double* h) const {
   const Coeff<double> c = coeff_of(pc);
-  return normal->energy(c, overlap) + tangential->energy(c, h) +
+  return normal->energy(c, overlap) + tangential->energy(c, overlap, h) +
          rolling->energy(c, h + rolling_offset());
 }
 

@@ -57,7 +57,9 @@ struct TangentialSlotLaw {
   virtual int history_size() const = 0;
   virtual void fill(PairCoefficients& c) const = 0;
   virtual TangentialResult<double> compute(const ContactState<double>& s, double* h) const = 0;
-  virtual double energy(const Coeff<double>& c, const double* h) const = 0;
+  // dFs/dus at overlap d, N/m (the stable step; the shear dashpot's scale).
+  virtual double tangent_stiffness(const Coeff<double>& c, double overlap) const = 0;
+  virtual double energy(const Coeff<double>& c, double overlap, const double* h) const = 0;
 };
 
 struct RollingSlotLaw {

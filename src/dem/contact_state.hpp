@@ -12,6 +12,7 @@ template <class T>
 struct ContactState {
   Coeff<T> c;         // the pair's constants
   T overlap;          // d = r_i + r_j - |x_j - x_i| > 0, m
+  T overlap_prev;     // d at the last step (0 for a new contact), m: loaded only when read
   V3<T> n;            // unit normal, from i to j
   T vn;               // normal relative velocity of j's contact point against i's, m/s
   V3<T> vt;           // its tangential part, m/s
@@ -20,6 +21,10 @@ struct ContactState {
   V3<T> dtheta;       // rotation of j relative to i this step, (w_j - w_i)*dt, rad
   T fn_spring;        // normal spring force, N (after the normal slot)
   T kn_tangent;       // normal tangent stiffness dFn/dd, N/m (after the normal slot)
+  T ks_tangent;       // tangential tangent stiffness dFs/dus, N/m
+  // sqrt(tangent stiffness / the pair's kn or ks): scales a dashpot set from the pair constant
+  // to the current stiffness (a constant critical damping ratio); exactly 1 for linear laws.
+  T dash_n_scale, dash_s_scale;
   T contact_radius;   // sqrt(Rbar*d), m: computed only when a compiled law reads it
   double dt;          // s
 };

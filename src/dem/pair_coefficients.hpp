@@ -1,7 +1,9 @@
 #pragma once
 // Per-pair constants, derived once when a pair enters the neighbour list (never per step).
 // Each slot of the contact model fills the fields it owns, in slot order: the normal law
-// sets kn, the tangential law ks, the damping law cn and cs, the rolling law kr.
+// sets kn, the tangential law ks, the damping law cn and cs, the rolling law kr. A law whose
+// stiffness depends on the overlap (Hertz-Mindlin) keeps its constant factor in kn or ks and
+// reports its tangent stiffness through the contact state.
 #include "dem/lanes.hpp"
 
 namespace liq::dem {
@@ -14,6 +16,7 @@ struct PairCoefficients {
   double cn = 0;     // normal dashpot, N s/m
   double cs = 0;     // shear dashpot, N s/m
   double kr = 0;     // rolling stiffness, N m/rad
+  bool rigid_partner = false;  // j is a wall (rigid): a law of elastic moduli uses the sphere's alone
 };
 
 // The per-step view of the constants a law uses: one contact (T = double) or a lane pack.

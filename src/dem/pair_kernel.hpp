@@ -41,6 +41,7 @@ struct ForceSums {
 // dispatcher has no compiled instance of.
 struct AnyNormal {
   static constexpr bool kReadsContactRadius = true;
+  static constexpr bool kReadsPreviousOverlap = true;
   const NormalSlotLaw* law;
   double force(const ContactState<double>& s) const { return law->force(s); }
   double tangent_stiffness(const Coeff<double>& c, double d) const {
@@ -58,6 +59,9 @@ struct AnyTangential {
   int history_size() const { return law->history_size(); }
   TangentialResult<double> compute(const ContactState<double>& s, double* h) const {
     return law->compute(s, h);
+  }
+  double tangent_stiffness(const Coeff<double>& c, double d) const {
+    return law->tangent_stiffness(c, d);
   }
 };
 struct AnyRolling {
@@ -78,6 +82,24 @@ constexpr bool reads_contact_radius() {
     return false;
 }
 
+// Whether a law's tangent stiffness is its pair constant (kn or ks) at every overlap, so that
+// dashpots need no rescaling.
+template <class Law>
+constexpr bool constant_stiffness() {
+  if constexpr (requires { Law::kConstantStiffness; })
+    return Law::kConstantStiffness;
+  else
+    return false;
+}
+
+template <class Law>
+constexpr bool reads_previous_overlap() {
+  if constexpr (requires { Law::kReadsPreviousOverlap; })
+    return Law::kReadsPreviousOverlap;
+  else
+    return false;
+}
+
 template <class N, class D, class Tg, class R>
 struct Laws {  // copies: laws are small value types
   using Rolling = R;
@@ -87,6 +109,9 @@ struct Laws {  // copies: laws are small value types
   R rolling;
   static constexpr bool kContactRadius = reads_contact_radius<N>() || reads_contact_radius<D>() ||
                                          reads_contact_radius<Tg>() || reads_contact_radius<R>();
+  static constexpr bool kPreviousOverlap =
+      reads_previous_overlap<N>() || reads_previous_overlap<D>() ||
+      reads_previous_overlap<Tg>() || reads_previous_overlap<R>();
   // History values per contact, known at compile time for concrete laws (-1: ask at run time).
   static constexpr int static_history() {
     if constexpr (requires { std::integral_constant<int, Tg::history_size()>{}; } &&
@@ -114,14 +139,15 @@ struct ContactOut {
 // Lanes without contact come out with zero force and zero history.
 template <bool kNormalDash, bool kShearDash, class T, class Lw>
 LIQ_INLINE ContactOut<T> contact_response(const Lw& laws, const Coeff<T>& c, const T& d,
-                                      const V3<T>& n, const V3<T>& vrel, const V3<T>& spin_sum,
-                                      const V3<T>& dspin, double dt, T* h, int history_size,
-                                      const MaskOf<T>& touch) {
+                                      const T& d_prev, const V3<T>& n, const V3<T>& vrel,
+                                      const V3<T>& spin_sum, const V3<T>& dspin, double dt, T* h,
+                                      int history_size, const MaskOf<T>& touch) {
   const T zero = splat<T>(0);
   ContactOut<T> o;
   ContactState<T> s;
   s.c = c;
   s.overlap = d;
+  s.overlap_prev = d_prev;
   s.n = n;
   s.dt = dt;
   s.vn = dot(vrel, n);
@@ -133,6 +159,15 @@ LIQ_INLINE ContactOut<T> contact_response(const Lw& laws, const Coeff<T>& c, con
   if constexpr (Lw::kContactRadius) s.contact_radius = lane_sqrt(c.rbar * d);
   s.fn_spring = laws.normal.force(s);
   s.kn_tangent = laws.normal.tangent_stiffness(c, d);
+  s.ks_tangent = laws.tangential.tangent_stiffness(c, d);
+  s.dash_n_scale = splat<T>(1);
+  s.dash_s_scale = splat<T>(1);
+  using N = std::decay_t<decltype(laws.normal)>;
+  using Tg = std::decay_t<decltype(laws.tangential)>;
+  if constexpr (kNormalDash && !constant_stiffness<N>())
+    s.dash_n_scale = lane_sqrt(s.kn_tangent / (c.kn > zero ? c.kn : splat<T>(1)));
+  if constexpr (kShearDash && !constant_stiffness<Tg>())
+    s.dash_s_scale = lane_sqrt(s.ks_tangent / (c.ks > zero ? c.ks : splat<T>(1)));
   const T fs = s.fn_spring;
   T fn = fs;
   if constexpr (kNormalDash) fn = laws.damping.clip(fs + laws.damping.normal(s));
@@ -310,8 +345,10 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
     }
     T h[kMaxHistory];
     for (int s = 0; s < H; ++s) h[s] = load_lanes(&hist[s * kPackWidth], zero);
-    const auto o = contact_response<kNormalDash, kShearDash>(laws, c, d, n, vrel, wi + wj,
-                                                            wj - wi, dt, h, H, touch);
+    T d_prev = zero;
+    if constexpr (Lw::kPreviousOverlap) d_prev = load_lanes(&B.overlap[q], zero);
+    const auto o = contact_response<kNormalDash, kShearDash>(laws, c, d, d_prev, n, vrel,
+                                                            wi + wj, wj - wi, dt, h, H, touch);
     for (int s = 0; s < H; ++s) store_lanes(&hist[s * kPackWidth], h[s]);
     store_lanes(&B.overlap[q], d);
     if (ctx.contact_forces) store_lanes(&pl.fn[k], o.fn);

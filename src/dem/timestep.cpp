@@ -16,6 +16,9 @@ double stable_timestep(const Particles& p, const PairList& pl, const std::vector
   auto kn_at = [&](const ContactModel& m, const PairCoefficients& c, double d) {
     return m.normal->tangent_stiffness(coeff_of(c), d + margin);
   };
+  auto ks_at = [&](const ContactModel& m, const PairCoefficients& c, double d) {
+    return m.tangential->tangent_stiffness(coeff_of(c), d + margin);
+  };
   auto add = [&](std::size_t i, double kn, double ks, double kr) {
     k_trans[i] += kn + ks;
     k_rot[i] += ks * p.radius(i) * p.radius(i) + kr;
@@ -26,9 +29,9 @@ double stable_timestep(const Particles& p, const PairList& pl, const std::vector
     const double r2 = (p.position(j) + pl.image(k).cwiseProduct(L) - p.position(i)).squaredNorm();
     if (r2 >= rs * rs) continue;
     const PairCoefficients c = pl.coefficients(k);
-    const double kn = kn_at(pm, c, rs - std::sqrt(r2));
-    add(i, kn, c.ks, c.kr);
-    add(j, kn, c.ks, c.kr);
+    const double d = rs - std::sqrt(r2), kn = kn_at(pm, c, d), ks = ks_at(pm, c, d);
+    add(i, kn, ks, c.kr);
+    add(j, kn, ks, c.kr);
   }
   for (std::size_t w = 0; w < wc.size(); ++w)
     for (std::size_t k = 0; k < wc[w].count; ++k) {
@@ -43,18 +46,18 @@ double stable_timestep(const Particles& p, const PairList& pl, const std::vector
       }
       if (d > 0) {
         const PairCoefficients c = wc[w].coefficients(k);
-        add(i, kn_at(wm, c, d), c.ks, c.kr);
+        add(i, kn_at(wm, c, d), ks_at(wm, c, d), c.kr);
       }
     }
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     if (k_trans[i] == 0.0) {
       const PairCoefficients c = pm.coefficients(p.radius(i), p.radius(i), p.m[i], p.m[i]);
-      double kn = kn_at(pm, c, 0.0), ks = c.ks, kr = c.kr;
+      double kn = kn_at(pm, c, 0.0), ks = ks_at(pm, c, 0.0), kr = c.kr;
       if (!walls.empty()) {
         const PairCoefficients cw = wm.coefficients(p.radius(i), 0.0, p.m[i], 0.0);
-        const double knw = kn_at(wm, cw, 0.0);
-        if (knw + cw.ks > kn + ks) kn = knw, ks = cw.ks, kr = cw.kr;
+        const double knw = kn_at(wm, cw, 0.0), ksw = ks_at(wm, cw, 0.0);
+        if (knw + ksw > kn + ks) kn = knw, ks = ksw, kr = cw.kr;
       }
       add(i, kn, ks, kr);
     }

@@ -5,7 +5,8 @@
 // whole-step velocities (exact for the central-difference update) and slip as the elastic energy
 // removed by the Coulomb cap, so what remains is the integrator's own O(dt^2) error; 0.5% is
 // the bound. Cases: a periodic cell under unequal strain rates (dashpots, friction; then
-// local damping too; then rolling resistance, whose moment-limit work is its own channel) and
+// local damping too; then rolling resistance, whose moment-limit work is its own channel; then
+// Hertz-Mindlin, whose incremental shear spring books its non-conservative part as slip) and
 // walls (a box with a moving plate; a cylinder whose radius shrinks).
 #include <gtest/gtest.h>
 
@@ -41,9 +42,18 @@ void expect_balanced(const dem::System& s, const char* what) {
   EXPECT_LT(rel, 0.005) << what;
 }
 
-void periodic_case(double alpha, const char* what, double mu_r = -1) {
+void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz = false) {
   const auto pk = packing(0.62);
-  const auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full", mu_r});
+  auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full", mu_r});
+  if (hertz) {  // the stiffness of kn = 3e8 N/m at an overlap of ~1e-6 m
+    dem::ContactModelSpec spec;
+    spec.normal.name = "hertz";
+    spec.normal.params.values = {{"G", 2e10}, {"nu", 0.25}};
+    spec.tangential.name = "mindlin";
+    spec.tangential.params.values = {{"G", 2e10}, {"nu", 0.25}, {"mu", 0.5}};
+    spec.damping.params.values = {{"beta_n", 0.3}, {"beta_s", 0.3}};
+    model = dem::make_contact_model(spec);
+  }
   dem::System s(model, model);
   s.set_periodic_cell(pk.size());
   for (std::size_t i = 0; i < pk.r.size(); ++i) s.add_particle(pk.x[i] - pk.lo, pk.r[i], 2640);
@@ -65,6 +75,9 @@ void periodic_case(double alpha, const char* what, double mu_r = -1) {
 
 TEST(EnergyLedger, PeriodicCellDashpotsAndFriction) { periodic_case(0.0, "periodic, dashpots+friction"); }
 TEST(EnergyLedger, PeriodicCellAllDamping) { periodic_case(0.7, "periodic, dashpots+local+friction"); }
+TEST(EnergyLedger, PeriodicCellHertzMindlin) {
+  periodic_case(0.0, "periodic, hertz+mindlin, dashpots", -1, true);
+}
 TEST(EnergyLedger, PeriodicCellRollingResistance) {
   periodic_case(0.0, "periodic, dashpots+friction+rrlinear", 0.1);
 }

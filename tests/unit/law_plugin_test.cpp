@@ -12,7 +12,9 @@
 
 #include "dem/contact_forces.hpp"
 #include "dem/models/normal_linear.hpp"
+#include "dem/models/normal_hertz.hpp"
 #include "dem/models/rolling_linear.hpp"
+#include "dem/models/tangential_mindlin.hpp"
 #include "dem/models/registry.hpp"
 #include "lab/dense_packing.hpp"
 #include "support/dem_fixtures.hpp"
@@ -26,6 +28,15 @@ using dem::Vec3;
 struct LinearCopy : dem::LinearNormal {
   static constexpr const char* kName = "linear_copy";
   using dem::LinearNormal::LinearNormal;
+};
+
+struct HertzCopy : dem::HertzNormal {
+  static constexpr const char* kName = "hertz_copy";
+  using dem::HertzNormal::HertzNormal;
+};
+struct MindlinCopy : dem::MindlinTangential {
+  static constexpr const char* kName = "mindlin_copy";
+  using dem::MindlinTangential::MindlinTangential;
 };
 
 struct RollingCopy : dem::LinearRolling {
@@ -58,7 +69,8 @@ struct TestRolling {
 };
 
 const bool registered = dem::register_law<LinearCopy>() && dem::register_law<TestRolling>() &&
-                        dem::register_law<RollingCopy>();
+                        dem::register_law<RollingCopy>() && dem::register_law<HertzCopy>() &&
+                        dem::register_law<MindlinCopy>();
 
 dem::ContactModel model(const std::string& normal, const std::string& rolling, double kr = 0) {
   dem::ContactModelSpec spec;
@@ -132,6 +144,25 @@ TEST(LawPlugin, RollingResistanceRunsInLanesAsOneContactAtATime) {
   double change = 0;
   for (std::size_t i = a.size() / 2; i < a.size(); ++i) change += (a[i] - none[i]).norm();
   EXPECT_GT(change, 0);
+}
+
+dem::ContactModel hertz_mindlin(const std::string& normal, const std::string& tangential) {
+  dem::ContactModelSpec spec;
+  spec.normal.name = normal;
+  spec.normal.params.values = {{"G", 3e9}, {"nu", 0.25}};
+  spec.tangential.name = tangential;
+  spec.tangential.params.values = {{"G", 3e9}, {"nu", 0.25}, {"mu", 0.5}};
+  spec.damping.params.values = {{"beta_n", 0.2}, {"beta_s", 0.1}};
+  return dem::make_contact_model(spec);
+}
+
+TEST(LawPlugin, HertzMindlinRunsInLanesAsOneContactAtATime) {
+  ASSERT_TRUE(registered);
+  const auto lanes = hertz_mindlin("hertz", "mindlin");
+  const auto scalar = hertz_mindlin("hertz_copy", "mindlin_copy");
+  EXPECT_TRUE(dem::lane_path_covers(lanes));
+  EXPECT_FALSE(dem::lane_path_covers(scalar));
+  expect_same_loads(sheared_packing_loads(lanes), sheared_packing_loads(scalar));
 }
 
 TEST(LawPlugin, RollingLawFromItsOwnFileActs) {

@@ -5,6 +5,8 @@
 // Normal modes: `full` (PFC default) lets the dashpot pull, e = exp(-pi*beta/sqrt(1-beta^2));
 // `no_tension` clips the total normal force at zero, so the contact carries no force once the
 // total vanishes (closed form in DESIGN.md section 3). The shear dashpot is off while sliding.
+// With a stiffness that grows with overlap (Hertz-Mindlin) the coefficients follow the tangent
+// stiffness, c = 2*beta*sqrt(m* k_tangent), so beta stays the critical damping ratio.
 #include <cmath>
 #include <vector>
 
@@ -41,11 +43,11 @@ struct ViscousDamping {
   }
   template <class T>
   LIQ_INLINE static T normal(const ContactState<T>& s) {
-    return -s.c.cn * s.vn;
+    return -(s.c.cn * s.dash_n_scale) * s.vn;
   }
   template <class T>
   LIQ_INLINE static V3<T> shear(const ContactState<T>& s) {
-    return -s.c.cs * s.vt;
+    return -(s.c.cs * s.dash_s_scale) * s.vt;
   }
   // Total normal force after the mode's clip.
   template <class T>

@@ -43,8 +43,11 @@ struct ErasedTangential final : TangentialSlotLaw {
   TangentialResult<double> compute(const ContactState<double>& s, double* h) const override {
     return law.compute(s, h);
   }
-  double energy(const Coeff<double>& c, const double* h) const override {
-    return law.energy(c, h);
+  double tangent_stiffness(const Coeff<double>& c, double d) const override {
+    return law.tangent_stiffness(c, d);
+  }
+  double energy(const Coeff<double>& c, double d, const double* h) const override {
+    return law.energy(c, d, h);
   }
 };
 

@@ -4,19 +4,21 @@
 // with any other law runs one contact at a time through the slot interfaces. A shipped law
 // joins its slot's list here.
 #include "dem/models/damping_viscous.hpp"
+#include "dem/models/normal_hertz.hpp"
 #include "dem/models/normal_linear.hpp"
 #include "dem/models/rolling_linear.hpp"
 #include "dem/models/rolling_none.hpp"
 #include "dem/models/tangential_coulomb.hpp"
+#include "dem/models/tangential_mindlin.hpp"
 
 namespace liq::dem {
 
 template <class... Laws>
 struct LawList {};
 
-using LaneNormalLaws = LawList<LinearNormal>;
+using LaneNormalLaws = LawList<LinearNormal, HertzNormal>;
 using LaneDampingLaws = LawList<ViscousDamping>;
-using LaneTangentialLaws = LawList<CoulombTangential>;
+using LaneTangentialLaws = LawList<CoulombTangential, MindlinTangential>;
 using LaneRollingLaws = LawList<NoRolling, LinearRolling>;
 
 }  // namespace liq::dem

@@ -17,6 +17,7 @@ namespace liq::dem {
 struct LinearNormal {
   static constexpr Slot kSlot = Slot::normal;
   static constexpr const char* kName = "linear";
+  static constexpr bool kConstantStiffness = true;
   static std::vector<ParamInfo> parameters() {
     return {{"kn", "N/m", 0.0, 1e15, 0.0, false, "normal stiffness per contact"},
             {"E_c", "Pa", 0.0, 1e15, 0.0, false, "contact modulus: kn = 2*E_c*Rbar"}};

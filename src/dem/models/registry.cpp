@@ -119,6 +119,11 @@ ContactModel make_contact_model(const ContactModelSpec& spec) {
   m.tangential =
       make_slot<std::shared_ptr<const TangentialSlotLaw>>(Slot::tangential, spec.tangential);
   m.rolling = make_slot<std::shared_ptr<const RollingSlotLaw>>(Slot::rolling, spec.rolling);
+  if (find_law(Slot::rolling, spec.rolling.name)->needs_constant_shear &&
+      !find_law(Slot::tangential, spec.tangential.name)->constant_stiffness)
+    throw Error("rolling law '" + spec.rolling.name + "' derives its stiffness from a constant " +
+                "shear stiffness (kr = ks*Rbar^2), which tangential law '" +
+                spec.tangential.name + "' does not have; use tangential law 'coulomb'");
   m.description = spec.normal.name + "+" + spec.damping.name + "+" + spec.tangential.name + "+" +
                   spec.rolling.name;
   return m;

@@ -28,6 +28,8 @@ struct LawEntry {
   std::vector<ParamInfo> params;
   std::vector<OptionInfo> options;
   std::function<SlotLawPtr(const LawParams&)> make;
+  bool constant_stiffness = false;  // its stiffness is a pair constant (not overlap-dependent)
+  bool needs_constant_shear = false;  // it derives a constant from the shear stiffness
 };
 
 // All registered laws (every slot), in registration order.
@@ -58,6 +60,8 @@ bool register_law() {
   e.name = Law::kName;
   e.params = Law::parameters();
   if constexpr (requires { Law::options(); }) e.options = Law::options();
+  if constexpr (requires { Law::kConstantStiffness; }) e.constant_stiffness = Law::kConstantStiffness;
+  if constexpr (requires { Law::kNeedsConstantShear; }) e.needs_constant_shear = Law::kNeedsConstantShear;
   e.make = [](const LawParams& p) -> SlotLawPtr { return make_erased(Law(p)); };
   return add_law(std::move(e));
 }

@@ -29,6 +29,7 @@ struct LinearRolling {
   static constexpr const char* kName = "rrlinear";
   static constexpr int history_size() { return 3; }
   static constexpr bool kActive = true;
+  static constexpr bool kNeedsConstantShear = true;  // kr = ks*Rbar^2
   static std::vector<ParamInfo> parameters() {
     ParamInfo mu_r{"mu_r", "1", 0.0, 100.0, 0.0, true,
                    "rolling friction: the moment limit is mu_r*Rbar*Fn"};

@@ -21,6 +21,7 @@ namespace liq::dem {
 struct CoulombTangential {
   static constexpr Slot kSlot = Slot::tangential;
   static constexpr const char* kName = "coulomb";
+  static constexpr bool kConstantStiffness = true;
   static constexpr int history_size() { return 3; }
   static std::vector<ParamInfo> parameters() {
     return {{"ks", "N/m", 0.0, 1e15, 0.0, false, "shear stiffness per contact"},
@@ -60,7 +61,11 @@ struct CoulombTangential {
     return out;
   }
   template <class T>
-  LIQ_INLINE static T energy(const Coeff<T>& c, const T* h) {
+  LIQ_INLINE static T tangent_stiffness(const Coeff<T>& c, const T&) {
+    return c.ks;
+  }
+  template <class T>
+  LIQ_INLINE static T energy(const Coeff<T>& c, const T&, const T* h) {
     return 0.5 * (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]) / c.ks;
   }
 };
