@@ -27,11 +27,14 @@ dem::LawSpec read_law(ConfigReader& parent, const std::string& key, dem::Slot sl
   spec.name = r.choice("law", names, fallback);
   const dem::LawEntry* law = dem::find_law(slot, spec.name);
   for (const auto& p : law->params) {
+    r.accept(p.key);              // a valid key here, for the unknown-key suggestion
     if (!r.has(p.key)) continue;  // the law's default, checked by the engine
     spec.params.values[p.key] = r.number(p.key, closed(p.min, p.max, p.unit));
   }
-  for (const auto& o : law->options)
+  for (const auto& o : law->options) {
+    r.accept(o.key);
     if (r.has(o.key)) spec.params.options[o.key] = r.choice(o.key, o.choices);
+  }
   r.finish();
   return spec;
 }

@@ -31,6 +31,24 @@ std::string quick_with(const std::string& from, const std::string& to) {
   return file.string();
 }
 
+// The quick config over a copy of its material with one line replaced; returns the material's
+// path (the config sits beside it as quick.yaml).
+std::string material_with(const std::string& from, const std::string& to) {
+  std::ifstream in(config_path("materials/silty_sand_modulus.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const fs::path dir = fs::temp_directory_path() / ("liq-material-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "materials");
+  std::ofstream(dir / "materials" / "silty_sand_modulus.yaml") << text;
+  fs::copy_file(config_path("quick.yaml"), dir / "quick.yaml", fs::copy_options::overwrite_existing);
+  return (dir / "materials" / "silty_sand_modulus.yaml").string();
+}
+std::string quick_beside(const std::string& material) {
+  return (fs::path(material).parent_path().parent_path() / "quick.yaml").string();
+}
+
 int line_of(const std::string& file, const std::string& fragment) {
   std::ifstream in(file);
   int n = 0;
@@ -96,6 +114,41 @@ TEST(ConfigErrors, OverrideErrorsNameTheOverride) {
   expect_all(what, {"quick.yaml (--set loading.amplitude)", "'loading.amplitude'", "outside (0, inf) Pa"});
   expect_all(error_of(config_path("quick.yaml"), {"loading.amplitud=5"}),
              {"(--set loading.amplitud)", "did you mean 'amplitude'"});
+}
+
+TEST(ConfigErrors, ContactLawKeysAreCheckedAgainstTheLaw) {
+  const std::string rolling = "  rolling: {law: none}";
+  {
+    const std::string m = material_with(rolling, "  rolling: {law: rrlinear, mu_rr: 0.1}");
+    expect_all(error_of(quick_beside(m)), {m + ":" + std::to_string(line_of(m, "mu_rr")) + ":",
+                                           "unknown key", "mu_rr", "did you mean 'mu_r'"});
+  }
+  {
+    const std::string m = material_with(rolling, "  rolling: {law: rrlinear, mu_r: -0.1}");
+    expect_all(error_of(quick_beside(m)),
+               {m + ":" + std::to_string(line_of(m, "mu_r")) + ":", "mu_r", "outside [0, 100]"});
+  }
+  {
+    const std::string m = material_with(rolling, "  rolling: {law: rrlinear}");
+    expect_all(error_of(quick_beside(m)), {m + ":", "'mu_r' is required", "[0, 100]"});
+  }
+  {
+    const std::string m = material_with(rolling, "  rolling: {law: rollin}");
+    expect_all(error_of(quick_beside(m)), {m + ":", "rollin", "rrlinear"});
+  }
+  {  // rrlinear takes kr = ks*Rbar^2 from a constant shear stiffness
+    const std::string m = material_with(
+        "  tangential: {law: coulomb, kappa: 1.0, mu: 0.5}",
+        "  tangential: {law: mindlin, G: 1.0e9, mu: 0.5}\n  rolling: {law: rrlinear, mu_r: 0.1}");
+    std::string what = error_of(quick_beside(m));
+    expect_all(what, {m + ":", "rrlinear", "mindlin", "coulomb"});
+  }
+  {
+    const std::string m = material_with("  normal: {law: linear, E_c: 1.5e8}",
+                                        "  normal: {law: hertz, G: 1.0e9, nu: 0.7}");
+    expect_all(error_of(quick_beside(m)),
+               {m + ":" + std::to_string(line_of(m, "hertz")) + ":", "nu", "outside [0, 0.499]"});
+  }
 }
 
 // The stable step depends on the specimen's contacts, so it is checked once the specimen exists:
