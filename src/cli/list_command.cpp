@@ -46,13 +46,15 @@ void run_list() {
     std::printf("  %s\n", dem::slot_name(slot));
     for (const auto& law : dem::registered_laws()) {
       if (law.slot != slot) continue;
-      std::printf("    %s\n", law.name.c_str());
+      std::printf("    %s%s\n", law.name.c_str(),
+                  law.reads_clock ? "   (reads the physical clock: the loading rate matters)" : "");
       print_params(law.params, law.options);
     }
   }
   std::printf("particle effects\n");
   for (const auto& e : dem::registered_effects()) {
-    std::printf("    %s\n", e.name.c_str());
+    std::printf("    %s%s\n", e.name.c_str(),
+                e.reads_clock ? "   (reads the physical clock: the loading rate matters)" : "");
     print_params(e.params, {});
   }
 }

@@ -99,8 +99,8 @@ void wall_loop(const L& laws, const KernelContext& ctx, Wall& wall, WallContacts
     for (int s = 0; s < H; ++s) h[s] = wc.history[wc.hist_index(s, k)];
     const Coeff<double> c = coeff_of(wc.coefficients(k));
     const auto o =
-        contact_response<kND, kSD>(laws, c, d, wc.overlap(k), nn, vrel, wi, -wi, ctx.dt, h, H,
-                                   true);
+        contact_response<kND, kSD>(laws, c, d, wc.overlap(k), nn, vrel, wi, -wi, ctx.dt,
+                                   ctx.phys_rate, h, H, true);
     for (int s = 0; s < H; ++s) wc.history[wc.hist_index(s, k)] = h[s];
     wc.fn[k] = o.fn;  // few wall contacts: always kept
     wc.set_overlap(k, d);

@@ -27,6 +27,7 @@ struct ContactState {
   T dash_n_scale, dash_s_scale;
   T contact_radius;   // sqrt(Rbar*d), m: computed only when a compiled law reads it
   double dt;          // s
+  double phys_rate;   // physical seconds per simulated second (physical_clock.hpp; 0: quasi-static)
 };
 
 }  // namespace liq::dem

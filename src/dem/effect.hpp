@@ -12,11 +12,13 @@
 #include "dem/models/law_params.hpp"
 #include "dem/particles.hpp"
 #include "dem/periodic_cell.hpp"
+#include "dem/physical_clock.hpp"
 
 namespace liq::dem {
 
 struct EffectContext {
-  double time = 0;                     // s, of this force evaluation
+  double time = 0;                     // s, simulated, of this force evaluation
+  PhysicalClock clock;                 // the lab's physical time and rate
   double dt = 0;                       // s
   const PeriodicCell* cell = nullptr;  // null without a periodic cell
 };
@@ -34,6 +36,7 @@ struct EffectEntry {
   std::string name;
   std::vector<ParamInfo> params;
   std::function<std::unique_ptr<Effect>(const LawParams&)> make;
+  bool reads_clock = false;  // it reads the physical clock
 };
 const std::vector<EffectEntry>& registered_effects();
 const EffectEntry* find_effect(const std::string& name);

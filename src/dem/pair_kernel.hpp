@@ -24,6 +24,7 @@ struct KernelContext {
   Vec3 L = Vec3::Zero();       // periodic cell lengths (zero without a cell), m
   Vec3 rate = Vec3::Zero();    // affine strain rate of the step just taken, 1/s
   double dt = 0;               // s
+  double phys_rate = 1;        // physical seconds per simulated second (PhysicalClock::rate)
   bool virial = false;         // accumulate the contact virial
   bool contact_forces = false; // store each contact's total normal force (ContactList::fn)
   Rec4* td = nullptr;          // dashpot torque per particle (when a shear dashpot is on)
@@ -140,8 +141,9 @@ struct ContactOut {
 template <bool kNormalDash, bool kShearDash, class T, class Lw>
 LIQ_INLINE ContactOut<T> contact_response(const Lw& laws, const Coeff<T>& c, const T& d,
                                       const T& d_prev, const V3<T>& n, const V3<T>& vrel,
-                                      const V3<T>& spin_sum, const V3<T>& dspin, double dt, T* h,
-                                      int history_size, const MaskOf<T>& touch) {
+                                      const V3<T>& spin_sum, const V3<T>& dspin, double dt,
+                                      double phys_rate, T* h, int history_size,
+                                      const MaskOf<T>& touch) {
   const T zero = splat<T>(0);
   ContactOut<T> o;
   ContactState<T> s;
@@ -150,6 +152,7 @@ LIQ_INLINE ContactOut<T> contact_response(const Lw& laws, const Coeff<T>& c, con
   s.overlap_prev = d_prev;
   s.n = n;
   s.dt = dt;
+  s.phys_rate = phys_rate;
   s.vn = dot(vrel, n);
   s.vt = vrel - s.vn * n;
   s.dus = dt * s.vt;
@@ -348,7 +351,8 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
     T d_prev = zero;
     if constexpr (Lw::kPreviousOverlap) d_prev = load_lanes(&B.overlap[q], zero);
     const auto o = contact_response<kNormalDash, kShearDash>(laws, c, d, d_prev, n, vrel,
-                                                            wi + wj, wj - wi, dt, h, H, touch);
+                                                            wi + wj, wj - wi, dt, ctx.phys_rate,
+                                                            h, H, touch);
     for (int s = 0; s < H; ++s) store_lanes(&hist[s * kPackWidth], h[s]);
     store_lanes(&B.overlap[q], d);
     if (ctx.contact_forces) store_lanes(&pl.fn[k], o.fn);

@@ -174,6 +174,7 @@ void System::compute_forces() {
   ctx.L = cell_ ? cell_->L : Vec3::Zero();
   ctx.rate = cell_ ? cell_->rate_prev : Vec3::Zero();
   ctx.dt = dt_;
+  ctx.phys_rate = clock_.rate;
   // The cell's boundary work needs the virial while the cell deforms (before or after now).
   ctx.virial = track_virial_ || (cell_ && (cell_->rate_prev.any() || cell_->rate.any()));
   ctx.contact_forces = track_contact_forces_;
@@ -183,7 +184,7 @@ void System::compute_forces() {
   compute_pair_forces(particle_model_, ctx, pairs_, particles_, sums_);
   compute_wall_forces(wall_model_, ctx, walls_, wall_contacts_, particles_, sums_);
 
-  const EffectContext ectx{time_, dt_, cell()};
+  const EffectContext ectx{time_, clock_, dt_, cell()};
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     std::fill(effect_f_[e].begin(), effect_f_[e].end(), Vec3::Zero());
     std::fill(effect_t_[e].begin(), effect_t_[e].end(), Vec3::Zero());
@@ -258,6 +259,7 @@ void System::advance() {
   }
 
   time_ += dt;
+  clock_.time += clock_.rate * dt;
   ++steps_;
   if (!std::isfinite(out.kinetic))
     throw Error("non-finite state at step " + std::to_string(steps_) + " (t = " + num(time_) +

@@ -17,6 +17,7 @@
 #include "dem/pair_kernel.hpp"
 #include "dem/particles.hpp"
 #include "dem/periodic_cell.hpp"
+#include "dem/physical_clock.hpp"
 #include "dem/walls.hpp"
 
 namespace liq::dem {
@@ -78,6 +79,10 @@ class System {
   void reset_ledger();
   double strain_energy() const;  // J, stored in all contact springs now
   double time() const { return time_; }
+  // The lab's physical clock (physical_clock.hpp): it advances by rate*dt each step; the lab
+  // sets the rate (and may reset the time) between steps.
+  const PhysicalClock& physical_clock() const { return clock_; }
+  void set_physical_clock(const PhysicalClock& c) { clock_ = c; }
   long steps() const { return steps_; }
   double dt() const { return dt_; }
   double critical_timestep() const { return dt_crit_; }
@@ -110,6 +115,7 @@ class System {
 
   // state
   double time_ = 0, dt_ = 0, dt_crit_ = 0;
+  PhysicalClock clock_;
   long steps_ = 0, rebuilds_ = 0, last_resort_ = -1;
   bool dirty_ = true, forces_ready_ = false, forces_consumed_ = false;
   double mean_unbalanced_force_ = 0;

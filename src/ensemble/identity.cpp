@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "dem/models/registry.hpp"
 #include "liq/version.hpp"
 #include "stats/hash.hpp"
 
@@ -53,10 +54,29 @@ std::uint64_t packing_seed(long study_seed, long packing, const std::string& inp
   return stats::hash64("study " + std::to_string(study_seed) + " packing " + std::to_string(packing) + " " + inputs) >> 2;
 }
 
+bool reads_physical_clock(const io::MaterialSpec& m) {
+  for (const dem::ContactModelSpec* c : {&m.contact, &m.wall_contact})
+    for (auto [slot, law] : {std::pair{dem::Slot::normal, &c->normal},
+                             std::pair{dem::Slot::damping, &c->damping},
+                             std::pair{dem::Slot::tangential, &c->tangential},
+                             std::pair{dem::Slot::rolling, &c->rolling}}) {
+      const dem::LawEntry* e = dem::find_law(slot, law->name);
+      if (e && e->reads_clock) return true;
+    }
+  return false;
+}
+
 std::string replica_id(const io::ReplicaSpec& spec) {
   YAML::Node resolved = YAML::Load(spec.resolved_yaml);
-  if (spec.loading.waveform != "csv" && resolved["loading"] && resolved["loading"]["frequency"])
-    resolved["loading"].remove("frequency");
+  // The loading's physical rate (a waveform's frequency, a monotonic test's strain rate) changes
+  // nothing the time-scaled integration does unless a part reads the physical clock: then it
+  // is part of the replica (a CSV history's frequency sets its time axis, so it always is).
+  const bool clocked = reads_physical_clock(spec.material);
+  if (!clocked && resolved["loading"]) {
+    if (spec.loading.waveform != "csv" && resolved["loading"]["frequency"])
+      resolved["loading"].remove("frequency");
+    if (resolved["loading"]["strain_rate"]) resolved["loading"].remove("strain_rate");
+  }
   resolved.remove("cache_dir");  // where results are cached does not change them
   YAML::Emitter out;
   out << resolved;

@@ -19,9 +19,12 @@ std::string generation_inputs(const io::ReplicaSpec& spec);
 // In [0, 2^62), the range of specimen.seed.
 std::uint64_t packing_seed(long study_seed, long packing, const std::string& generation_inputs);
 
-// 16 hex digits. The physical loading frequency is left out for sine waves: the simulated
-// loading period is set by the specimen (time scaling, DESIGN.md section 4) and no law or
-// effect in a replica carries a physical time, so two frequencies give the same numbers.
+// 16 hex digits. The physical loading rate (a sine wave's frequency, a monotonic test's strain
+// rate) is left out unless a part of the material reads the physical clock: the simulated
+// loading period is set by the specimen (time scaling, DESIGN.md section 4), so without such a
+// part two frequencies give the same numbers.
 std::string replica_id(const io::ReplicaSpec& spec);
+// Whether any contact law of the material reads the physical clock.
+bool reads_physical_clock(const io::MaterialSpec& material);
 
 }  // namespace liq::ensemble

@@ -192,6 +192,9 @@ ReplicaSpec read_replica_spec(const std::string& file, const std::vector<std::st
       l.cycles = x.integer("cycles", 1, 100000, 200);
     } else {
       l.axial_strain = x.number("axial_strain", {0.0, 0.5, true, false, ""}, 0.05);
+      // The laboratory's physical axial strain rate (0.5%/min, the paper's CU tests); only parts
+      // that read the physical clock see it.
+      l.strain_rate = x.number("strain_rate", closed(1e-9, 10.0, "1/s"), 0.005 / 60.0);
     }
     x.finish();
   }

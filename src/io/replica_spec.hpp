@@ -58,6 +58,7 @@ struct LoadingSpec {
   long cycles = 100;      // cycle limit
   std::string history;    // CSV file for "csv" (time s, q Pa), resolved against the config
   double axial_strain = 0.05;  // monotonic: target axial strain
+  double strain_rate = 0.005 / 60.0;  // monotonic: the lab's axial strain rate, 1/s
 };
 
 struct CriteriaSpec {

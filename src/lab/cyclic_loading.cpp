@@ -4,7 +4,8 @@
 // (with integral action, servo_integral.hpp: a specimen straining under a held or slowly moving
 // target still gets its q) -> advance -> the waveform clock moves the phase on by
 // 2 pi dt/T_sim, slowed when the inertial number (smoothed over ~100 steps) exceeds its bound;
-// the walls are never capped, so the target q is always delivered.
+// the walls are never capped, so the target q is always delivered. The engine's physical clock
+// (dem/physical_clock.hpp) follows the waveform clock, so rate effects see the lab's frequency.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -63,6 +64,9 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
   };
 
   for (;; ++step) {
+    // The physical clock follows the waveform's: phase / (2 pi f) physical seconds, and
+    // clock / (f T_sim) of them per simulated second (slowed with the waveform clock).
+    sys.set_physical_clock({phase / (two_pi * L.frequency), clock / (L.frequency * ts.T_sim)});
     sys.compute_forces();
     const Stresses st = c.cell.stresses();
     const double cycle = phase / two_pi;

@@ -3,7 +3,8 @@
 // number at half its bound for the current p' (so it slows as p' drops) and below 1e-3 strain
 // per periods_T1 * T_1. Records every output.interval of axial strain (1e-4): q, du,
 // p' against eps_a; the result gives the peak q and the initial modulus, the slope of q
-// against eps_a over the first 0.05% (least squares through the origin).
+// against eps_a over the first 0.05% (least squares through the origin). The engine's physical
+// clock runs at the lab's strain rate (loading.strain_rate), so rate effects see the lab's.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,6 +24,7 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
   const double target = c.spec.loading.axial_strain;
   const double every = c.spec.output.interval;
   const double rate_t1 = 1e-3 / (c.spec.time_scaling.periods_T1 * ts.T1);
+  const double phys_rate = c.spec.loading.strain_rate;
   Snapshots snaps(c.spec.output, sys);
   double sim_time = 0, next_record = 0, sxy = 0, sxx = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -32,6 +34,8 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
     const double eps_a = 1.0 - c.cell.height() / h0;
     const double p_ref = std::max(st.p(), 0.05 * s3c);
     const double rate = std::min(rate_t1, 0.5 * bound / (c.d50 * std::sqrt(rho / p_ref)));
+    // The lab's test ran at loading.strain_rate: that many physical seconds per unit strain.
+    sys.set_physical_clock({eps_a / phys_rate, rate / phys_rate});
     res.peak_q = std::max(res.peak_q, st.q());
     res.eps_v_max = std::max(res.eps_v_max, std::abs(c.cell.volumetric_strain(v0)));
     if (eps_a <= 5e-4 && eps_a > 0) {

@@ -89,6 +89,9 @@ Built build(const io::MaterialSpec& m, const io::SpecimenSpec& s, long particles
   auto system = std::make_unique<dem::System>(with_friction(m.contact, mu),
                                               dem::make_contact_model(m.wall_contact));
   system->set_local_damping(kPrepDamping);
+  // Preparation and consolidation have no physical duration: rate effects act at their
+  // quasi-static limit until the loading stage sets the lab's clock.
+  system->set_physical_clock({0.0, 0.0});
   Built b;
   b.d50 = grading.d50();
   if (s.geometry == "periodic") {

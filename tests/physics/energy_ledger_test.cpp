@@ -70,7 +70,9 @@ void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz 
   expect_balanced(s, what);
   EXPECT_GT(s.ledger().slip, 0);
   EXPECT_GT(s.ledger().damping_dashpot, 0);
-  if (mu_r >= 0) EXPECT_GT(s.ledger().rolling_slip, 0) << "no contact reached its moment limit";
+  if (mu_r >= 0) {
+    EXPECT_GT(s.ledger().rolling_slip, 0) << "no contact reached its moment limit";
+  }
 }
 
 TEST(EnergyLedger, PeriodicCellDashpotsAndFriction) { periodic_case(0.0, "periodic, dashpots+friction"); }

@@ -20,11 +20,12 @@ struct BrokenLinear : dem::LinearNormal {
   static constexpr const char* kName = "test_nan_beyond_overlap";
   using dem::LinearNormal::LinearNormal;
   template <class T>
-  static T force(const dem::Coeff<T>& c, const T& d) {
+  static T force(const dem::ContactState<T>& s) {
     if constexpr (std::is_same_v<T, double>) {
-      return d > 0.003 * 1.25e-3 ? std::numeric_limits<double>::quiet_NaN() : c.kn * d;
+      return s.overlap > 0.003 * 1.25e-3 ? std::numeric_limits<double>::quiet_NaN()
+                                         : s.c.kn * s.overlap;
     } else {
-      return c.kn * d;  // the lane path never sees an unknown law
+      return s.c.kn * s.overlap;  // the lane path never sees an unknown law
     }
   }
 };

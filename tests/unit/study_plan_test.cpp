@@ -45,6 +45,42 @@ TEST(StudyPlan, GridOrderSeedsAndIds) {
   EXPECT_NE(plan.task(0, 0).id, plan.task(4, 0).id) << "amplitude enters the id";
 }
 
+// The loading's physical rate enters the id exactly when a part reads the physical clock.
+TEST(StudyPlan, FrequencyEntersTheIdWhenAPartReadsTheClock) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(LIQ_BINARY_DIR) / "clock_id";
+  fs::create_directories(dir / "materials");
+  std::ifstream in(test::config_path("materials/silty_sand_modulus.yaml"));
+  std::string mat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "  tangential: {law: coulomb, kappa: 1.0, mu: 0.5}";
+  ASSERT_NE(mat.find(from), std::string::npos);
+  for (const char* c : {"quick.yaml", "monotonic_cu.yaml"})
+    fs::copy_file(test::config_path(c), dir / c, fs::copy_options::overwrite_existing);
+  auto ids = [&](const std::string& tangential, const std::string& test) {
+    std::string m = mat;
+    m.replace(m.find(from), from.size(), tangential);
+    std::ofstream(dir / "materials" / "silty_sand_modulus.yaml") << m;
+    std::vector<std::string> out;
+    const bool cyclic = test == std::string("cyclic");
+    for (const char* f : {"0.5", "1.0", "2.5"}) {
+      const std::string set = cyclic ? std::string("loading.frequency=") + f
+                                     : std::string("loading.strain_rate=") + f + "e-4";
+      const fs::path config = dir / (cyclic ? "quick.yaml" : "monotonic_cu.yaml");
+      out.push_back(ensemble::replica_id(io::read_replica_spec(config.string(), {set})));
+    }
+    return out;
+  };
+  for (const char* test : {"cyclic", "monotonic"}) {
+    const auto off = ids(from, test);
+    EXPECT_EQ(off[0], off[1]) << test;
+    EXPECT_EQ(off[1], off[2]) << test;
+    const auto on = ids("  tangential: {law: rate_friction, kappa: 1.0, mu: 0.5, a: 0.01}", test);
+    EXPECT_NE(on[0], on[1]) << test;
+    EXPECT_NE(on[1], on[2]) << test;
+    EXPECT_NE(on[0], on[2]) << test;
+  }
+}
+
 TEST(StudyPlan, ListedConditionsKeepBaseValues) {
   const auto plan = plan_of(
       "conditions:\n  - {loading.amplitude: 20.0e3}\n  - {loading.amplitude: 20.0e3, specimen.relative_density: 0.6}\n");

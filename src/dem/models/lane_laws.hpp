@@ -10,6 +10,7 @@
 #include "dem/models/rolling_none.hpp"
 #include "dem/models/tangential_coulomb.hpp"
 #include "dem/models/tangential_mindlin.hpp"
+#include "dem/models/tangential_rate.hpp"
 
 namespace liq::dem {
 
@@ -18,7 +19,7 @@ struct LawList {};
 
 using LaneNormalLaws = LawList<LinearNormal, HertzNormal>;
 using LaneDampingLaws = LawList<ViscousDamping>;
-using LaneTangentialLaws = LawList<CoulombTangential, MindlinTangential>;
+using LaneTangentialLaws = LawList<CoulombTangential, MindlinTangential, RateTangential>;
 using LaneRollingLaws = LawList<NoRolling, LinearRolling>;
 
 }  // namespace liq::dem

@@ -30,6 +30,7 @@ struct LawEntry {
   std::function<SlotLawPtr(const LawParams&)> make;
   bool constant_stiffness = false;  // its stiffness is a pair constant (not overlap-dependent)
   bool needs_constant_shear = false;  // it derives a constant from the shear stiffness
+  bool reads_clock = false;  // it reads the physical clock (its result depends on the lab's rate)
 };
 
 // All registered laws (every slot), in registration order.
@@ -62,6 +63,7 @@ bool register_law() {
   if constexpr (requires { Law::options(); }) e.options = Law::options();
   if constexpr (requires { Law::kConstantStiffness; }) e.constant_stiffness = Law::kConstantStiffness;
   if constexpr (requires { Law::kNeedsConstantShear; }) e.needs_constant_shear = Law::kNeedsConstantShear;
+  if constexpr (requires { Law::kReadsPhysicalClock; }) e.reads_clock = Law::kReadsPhysicalClock;
   e.make = [](const LawParams& p) -> SlotLawPtr { return make_erased(Law(p)); };
   return add_law(std::move(e));
 }
