@@ -22,7 +22,8 @@ add_library(liq_measure STATIC ${LIQ_MEASURE_SOURCES})
 target_link_libraries(liq_measure PUBLIC liq_dem liq_stats)
 
 file(GLOB LIQ_LAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lab/*.cpp)
-add_library(liq_lab STATIC ${LIQ_LAB_SOURCES})
+# OBJECT, as the engine: drainage laws register themselves from their own files.
+add_library(liq_lab OBJECT ${LIQ_LAB_SOURCES})
 target_link_libraries(liq_lab PUBLIC liq_measure liq_dem liq_io liq_stats)
 
 file(GLOB LIQ_ENSEMBLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ensemble/*.cpp)

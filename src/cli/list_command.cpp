@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "dem/effect.hpp"
 #include "dem/models/registry.hpp"
+#include "io/drainage_laws.hpp"
 
 namespace liq::cli {
 namespace {
@@ -50,6 +51,13 @@ void run_list() {
                   law.reads_clock ? "   (reads the physical clock: the loading rate matters)" : "");
       print_params(law.params, law.options);
     }
+  }
+  std::printf("drainage laws (YAML: drainage: {law: <name>, <key>: <value>}; default undrained)\n");
+  for (const auto& d : io::drainage_laws()) {
+    std::printf("    %s%s: %s\n", d.name.c_str(),
+                d.reads_clock ? "   (reads the physical clock: the loading rate matters)" : "",
+                d.doc.c_str());
+    print_params(d.params, {});
   }
   std::printf("particle effects\n");
   for (const auto& e : dem::registered_effects()) {

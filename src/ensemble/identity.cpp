@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "dem/models/registry.hpp"
+#include "io/drainage_laws.hpp"
 #include "liq/version.hpp"
 #include "stats/hash.hpp"
 
@@ -54,7 +55,10 @@ std::uint64_t packing_seed(long study_seed, long packing, const std::string& inp
   return stats::hash64("study " + std::to_string(study_seed) + " packing " + std::to_string(packing) + " " + inputs) >> 2;
 }
 
-bool reads_physical_clock(const io::MaterialSpec& m) {
+bool reads_physical_clock(const io::ReplicaSpec& spec) {
+  const io::MaterialSpec& m = spec.material;
+  const io::DrainageDeclaration* d = io::find_drainage_law(spec.drainage.law);
+  if (d && d->reads_clock) return true;
   for (const dem::ContactModelSpec* c : {&m.contact, &m.wall_contact})
     for (auto [slot, law] : {std::pair{dem::Slot::normal, &c->normal},
                              std::pair{dem::Slot::damping, &c->damping},
@@ -71,7 +75,7 @@ std::string replica_id(const io::ReplicaSpec& spec) {
   // The loading's physical rate (a waveform's frequency, a monotonic test's strain rate) changes
   // nothing the time-scaled integration does unless a part reads the physical clock: then it
   // is part of the replica (a CSV history's frequency sets its time axis, so it always is).
-  const bool clocked = reads_physical_clock(spec.material);
+  const bool clocked = reads_physical_clock(spec);
   if (!clocked && resolved["loading"]) {
     if (spec.loading.waveform != "csv" && resolved["loading"]["frequency"])
       resolved["loading"].remove("frequency");

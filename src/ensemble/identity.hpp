@@ -24,7 +24,8 @@ std::uint64_t packing_seed(long study_seed, long packing, const std::string& gen
 // loading period is set by the specimen (time scaling, DESIGN.md section 4), so without such a
 // part two frequencies give the same numbers.
 std::string replica_id(const io::ReplicaSpec& spec);
-// Whether any contact law of the material reads the physical clock.
-bool reads_physical_clock(const io::MaterialSpec& material);
+// Whether any part of the replica (a contact law of its material, its drainage law) reads the
+// physical clock.
+bool reads_physical_clock(const io::ReplicaSpec& spec);
 
 }  // namespace liq::ensemble

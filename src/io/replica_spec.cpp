@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/config_reader.hpp"
+#include "io/drainage_laws.hpp"
 
 namespace liq::io {
 namespace {
@@ -195,6 +196,21 @@ ReplicaSpec read_replica_spec(const std::string& file, const std::vector<std::st
       // The laboratory's physical axial strain rate (0.5%/min, the paper's CU tests); only parts
       // that read the physical clock see it.
       l.strain_rate = x.number("strain_rate", closed(1e-9, 10.0, "1/s"), 0.005 / 60.0);
+    }
+    x.finish();
+  }
+  if (r.has("drainage")) {  // absent: undrained, and no entry (the id of today's replicas)
+    ConfigReader x = r.section("drainage");
+    std::vector<std::string> names;
+    for (const auto& d : drainage_laws()) names.push_back(d.name);
+    s.drainage.law = x.choice("law", names, "undrained");
+    for (const auto& p : find_drainage_law(s.drainage.law)->params) {
+      double v = p.default_value;
+      if (p.required || x.has(p.key))
+        v = x.number(p.key, closed(p.min, p.max, p.unit));
+      else
+        x.accept(p.key);  // a valid key here, for the unknown-key suggestion
+      s.drainage.params.values[p.key] = v;
     }
     x.finish();
   }

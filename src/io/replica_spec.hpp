@@ -50,6 +50,12 @@ struct StaticShearSpec {
   std::string drainage;   // "drained" | "undrained" (paper_pfc: as the paper's PFC samples)
 };
 
+// The lab's pore-fluid boundary during undrained loading (src/lab/drainage.hpp).
+struct DrainageSpec {
+  std::string law = "undrained";
+  dem::LawParams params;  // validated against the law's declaration, defaults filled
+};
+
 struct LoadingSpec {
   std::string test;       // "cyclic" | "monotonic"
   std::string waveform;   // "biased_sine" | "two_way_sine" | "csv"
@@ -96,6 +102,7 @@ struct ReplicaSpec {
   ConsolidationSpec consolidation;
   StaticShearSpec static_shear;
   LoadingSpec loading;
+  DrainageSpec drainage;
   CriteriaSpec criteria;
   TimeScalingSpec time_scaling;
   TimestepSpec timestep;

@@ -6,6 +6,7 @@
 // 2 pi dt/T_sim, slowed when the inertial number (smoothed over ~100 steps) exceeds its bound;
 // the walls are never capped, so the target q is always delivered. The engine's physical clock
 // (dem/physical_clock.hpp) follows the waveform clock, so rate effects see the lab's frequency.
+// The volume held is the drainage law's (drainage.hpp; V0 exactly when undrained).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,6 +35,7 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
   const double bound = c.spec.time_scaling.inertial_bound;
   Snapshots snaps(c.spec.output, sys);
   ServoIntegral integral(ts.modulus, c.servo.settings().alpha, sys.dt(), ts.T1);
+  FluidBoundary fluid(c, v0);
 
   double phase = 0, sim_time = 0, next_record = 0, i_smooth = 0, clock = 1;
   double q_prev = wave.q(0), slope_prev = 0;
@@ -92,7 +94,8 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
       break;
     }
 
-    c.servo.apply_undrained(st, AxisControl::stress(st.radial + q_target), v0, &integral);
+    const double v_hold = fluid.volume_for(s3c - st.radial);
+    c.servo.apply_undrained(st, AxisControl::stress(st.radial + q_target), v_hold, &integral);
     const double dt = sys.dt();
     sys.advance();
     sim_time += dt;
@@ -106,6 +109,7 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
       c.progress.tick("cyclic", cycle, ru, eps_a, elapsed(), remaining);
     }
   }
+  fluid.finish();
   res.cycles_run = phase / two_pi;
   res.liquefied = crit.primary_met();
   res.censored = !res.liquefied;

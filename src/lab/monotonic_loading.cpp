@@ -26,6 +26,7 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
   const double rate_t1 = 1e-3 / (c.spec.time_scaling.periods_T1 * ts.T1);
   const double phys_rate = c.spec.loading.strain_rate;
   Snapshots snaps(c.spec.output, sys);
+  FluidBoundary fluid(c, v0);
   double sim_time = 0, next_record = 0, sxy = 0, sxx = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (long step = 0;; ++step) {
@@ -61,7 +62,7 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
     }
     snaps.maybe_write(eps_a / target, sys);
     if (eps_a >= target) break;
-    c.cell.set_constant_volume_rates(rate, v0);
+    c.cell.set_constant_volume_rates(rate, fluid.volume_for(s3c - st.radial));
     const double dt = sys.dt();
     sys.advance();
     sim_time += dt;
@@ -71,6 +72,7 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
                       eps_a > 0.01 * target ? el / eps_a * (target - eps_a) : -1.0);
     }
   }
+  fluid.finish();
   res.initial_modulus = sxx > 0 ? sxy / sxx : 0;
 }
 

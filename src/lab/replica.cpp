@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "dem/contact_forces.hpp"
 #include "dem/error.hpp"
 #include "io/config_reader.hpp"
 #include "lab/specimen.hpp"
@@ -74,6 +75,10 @@ void run(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
                 fmt("%.0f", res.steps_per_cycle) + ", est. wall time/cycle " +
                 fmt("%.3g s", res.steps_per_cycle * ts.seconds_per_step));
 
+  if (!dem::lane_path_covers(sys.particle_model()))
+    progress.info("notice: the contact model " + sys.particle_model().description +
+                  " has a law outside the lane lists (src/dem/models/lane_laws.hpp): its pairs run "
+                  "one contact at a time, a few times slower");
   res.stage = L.test == "cyclic" ? "cyclic loading" : "monotonic loading";
   if (L.test == "cyclic")
     run_cyclic(ctx, ts);

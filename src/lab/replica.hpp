@@ -53,6 +53,10 @@ struct ReplicaResult {
   double q_error_max = 0;   // max |q - q_target| at the peaks and troughs / sigma_d
   double eps_v_max = 0;     // max |volumetric strain| during undrained loading
   double ledger_error = 0;  // |balance error| / sum |boundary-work increments|, since preparation
+  // The pore fluid under the drainage law (drainage.hpp), J: the work the specimen's volume
+  // change did on it, and what it stores and what drainage dissipated (their sum is the work).
+  double fluid_work = 0, fluid_stored = 0, fluid_drained = 0;
+  double porosity0 = 0;  // at the start of loading: the drainage law's n
   // Monotonic CU test.
   double peak_q = 0, initial_modulus = 0;  // Pa
   std::vector<StateRecord> series;   // at the output interval

@@ -69,6 +69,10 @@ const std::vector<ResultField>& result_fields() {
       {"q_error_max", "1 (of sigma_d)", &R::q_error_max},
       {"eps_v_max", "1", &R::eps_v_max},
       {"ledger_error", "1 (of sum |boundary work|)", &R::ledger_error},
+      {"fluid_work", "J", &R::fluid_work},
+      {"fluid_stored", "J", &R::fluid_stored},
+      {"fluid_drained", "J", &R::fluid_drained},
+      {"porosity0", "1", &R::porosity0},
       {"peak_q", "Pa", &R::peak_q},
       {"initial_modulus", "Pa", &R::initial_modulus},
   };

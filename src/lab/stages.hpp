@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "io/replica_spec.hpp"
+#include "lab/drainage.hpp"
 #include "lab/replica.hpp"
 #include "lab/servo.hpp"
 #include "lab/triaxial_cell.hpp"
@@ -47,6 +48,24 @@ TimeScale measure_time_scale(LabContext& c, double strain_amplitude_per_pa);
 
 // The inertial number I = eps_dot d50 sqrt(rho / max(p', 0.05 sigma'_3c)) (DESIGN.md 4).
 double inertial_number(const LabContext& c, double strain_rate, double p);
+
+// The drainage law during loading (drainage.hpp) with its fluid bookkeeping: the volume to
+// hold each step, and at the end the fluid's work, stored and drained energy into the result.
+class FluidBoundary {
+ public:
+  FluidBoundary(LabContext& c, double volume0);
+  ~FluidBoundary();
+  // The volume to hold over the coming step, from the pore pressure now (Pa); the step's
+  // physical duration comes from the engine's physical clock.
+  double volume_for(double u);
+  void finish();
+
+ private:
+  LabContext& c_;
+  std::unique_ptr<DrainageLaw> law_;
+  double u_prev_ = 0, v_prev_ = 0;
+  bool first_ = true;
+};
 
 // Cyclic undrained loading at constant volume until the primary liquefaction criterion or the
 // cycle limit (cyclic_loading.cpp).

@@ -1,0 +1,56 @@
+// `partial`: an incompressible pore fluid that flows out through the specimen's ends (the
+// drainage lines of a triaxial cell), lumped into the first mode of Terzaghi's consolidation
+// (Terzaghi 1943; two-way drainage of a specimen of height H): the volume falls as
+//   dV/dt = -V kappa u,   kappa = pi^2 k / (gamma_w H^2)   (1/(Pa s)),
+// k the hydraulic conductivity (m/s), gamma_w = 9810 N/m3, H the lab specimen's height (not the
+// scaled DEM cell's: the physical drainage path). For a linear skeleton of drained bulk modulus
+// K this is a first-order relaxation of u with tau = 1/(K kappa) = H^2 / (pi^2 c_v),
+// c_v = k K / gamma_w: under a sinusoidal q, u/q = (undrained du/dq) i w tau / (1 + i w tau).
+// Time runs on the engine's physical clock (a drainage time is physical). Dissipated energy:
+// the work of u on the expelled fluid, sum of u^2 kappa V dt.
+// Physical meaning: valves not quite closed, membrane leakage, a loading slow enough to drain.
+// Prior k in [0, 4e-8] m/s: closed valves let at most 2% drain per cycle (w tau >= 50 at
+// 0.5 Hz for H = 0.14 m and K = 30 MPa), the lab's B >= 0.98 check. Limits: one mode (the
+// pressure profile's shape is fixed), no fluid compressibility.
+#include "lab/drainage.hpp"
+
+#include <numbers>
+
+namespace liq::lab {
+namespace {
+
+constexpr double kGammaW = 9810.0;  // N/m3
+
+class Partial final : public DrainageLaw {
+ public:
+  Partial(double permeability, double height)
+      : kappa_(std::numbers::pi * std::numbers::pi * permeability / (kGammaW * height * height)) {}
+  void start(double volume, double) override { v_ = volume; }
+  double target_volume(double u, double dt_phys) override {
+    const double dv = v_ * kappa_ * u * dt_phys;  // expelled this step
+    drained_ += u * dv;
+    v_ -= dv;
+    return v_;
+  }
+  double drained() const override { return drained_; }
+
+ private:
+  double kappa_, v_ = 0, drained_ = 0;
+};
+
+std::vector<dem::ParamInfo> params() {
+  dem::ParamInfo k{"permeability", "m/s", 0.0, 1.0, 0.0, true, "hydraulic conductivity k"};
+  k.prior_lo = 0.0, k.prior_hi = 4e-8;
+  dem::ParamInfo h{"height", "m", 1e-3, 10.0, 0.14, false,
+                   "the lab specimen's height, drained at both ends (paper: 140 mm)"};
+  return {k, h};
+}
+
+const bool registered = register_drainage(
+    {"partial", params(), true, "drains through the ends with hydraulic conductivity k"},
+    [](const dem::LawParams& p) {
+      return std::make_unique<Partial>(dem::param(p, "permeability"), dem::param(p, "height"));
+    });
+
+}  // namespace
+}  // namespace liq::lab

@@ -1,0 +1,34 @@
+#include <cmath>
+
+#include "lab/stages.hpp"
+#include "measure/contacts.hpp"
+#include "measure/porosity.hpp"
+
+namespace liq::lab {
+
+FluidBoundary::FluidBoundary(LabContext& c, double volume0)
+    : c_(c), law_(make_drainage(c.spec.drainage)) {
+  auto& sys = c.cell.system();
+  const double solid = measure::solid_volume(sys, measure::current_contacts(sys));
+  c.result.porosity0 = 1.0 - solid / c.cell.volume();
+  law_->start(volume0, c.result.porosity0);
+}
+
+FluidBoundary::~FluidBoundary() = default;
+
+double FluidBoundary::volume_for(double u) {
+  // The work of the fluid pressure on the volume change since the last step (trapezoid in u).
+  const double v = c_.cell.volume();
+  if (!first_) c_.result.fluid_work += 0.5 * (u + u_prev_) * (v_prev_ - v);
+  first_ = false;
+  u_prev_ = u, v_prev_ = v;
+  const auto& sys = c_.cell.system();
+  return law_->target_volume(u, sys.physical_clock().rate * sys.dt());
+}
+
+void FluidBoundary::finish() {
+  c_.result.fluid_stored = law_->stored();
+  c_.result.fluid_drained = law_->drained();
+}
+
+}  // namespace liq::lab
