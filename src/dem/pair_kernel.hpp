@@ -287,7 +287,7 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
   constexpr int kH = Lw::static_history();
   const int H = kH >= 0 ? kH : pl.stride;  // a constant for compiled laws: h[] stays in registers
   // Constants outside the main block are loaded only by laws that may use them.
-  constexpr bool kExtra = Lw::Rolling::kActive || kH < 0;
+  constexpr bool kExtra = Lw::Rolling::kActive || kH < 0 || Lw::kContactRadius;
   const bool periodic = ctx.L.x() > 0;
   const bool deforming = ctx.rate.any();
   const V3<T> rate = splat3<T>(ctx.rate), L = splat3<T>(ctx.L);

@@ -35,7 +35,7 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
   const double bound = c.spec.time_scaling.inertial_bound;
   Snapshots snaps(c.spec.output, sys);
   ServoIntegral integral(ts.modulus, c.servo.settings().alpha, sys.dt(), ts.T1);
-  FluidBoundary fluid(c, v0);
+  FluidBoundary fluid(c, v0, sys.dt() / (L.frequency * ts.T_sim));
 
   double phase = 0, sim_time = 0, next_record = 0, i_smooth = 0, clock = 1;
   double q_prev = wave.q(0), slope_prev = 0;

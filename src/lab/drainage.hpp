@@ -22,6 +22,9 @@ class DrainageLaw {
   virtual ~DrainageLaw() = default;
   // At the start of loading: the specimen's volume (m3) and porosity.
   virtual void start(double volume, double porosity) = 0;
+  // Throws (naming the bound) when the law's explicit coupling, one step behind u, would be
+  // unstable for a skeleton of bulk modulus at most K (Pa) at physical steps of dt_phys (s).
+  virtual void check_stable(double, double) const {}
   // The volume to hold over the coming step, from the pore pressure now (Pa) and the step's
   // physical duration (s; the engine's physical clock).
   virtual double target_volume(double u, double dt_phys) = 0;

@@ -7,7 +7,8 @@
 // [6e8, 2.2e9] Pa: water's 2.2 GPa down to B = 0.98 for a skeleton of K = 30 MPa at n = 0.4
 // (the lab checks B >= 0.98 before loading; the DEM skeleton's own K sets the B it implies).
 // Limits: K_f constant (no gas solution), no drainage.
-#include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "lab/drainage.hpp"
 
@@ -18,6 +19,15 @@ class Compressible final : public DrainageLaw {
  public:
   explicit Compressible(double fluid_modulus) : kf_(fluid_modulus) {}
   void start(double volume, double porosity) override { v0_ = volume, n_ = porosity; }
+  // The boundary's fixed point V = V0 (1 - n u(V)/K_f) converges while n K/K_f < 1 (B > 0.5).
+  void check_stable(double K, double) const override {
+    if (n_ * K / kf_ >= 1.0)
+      throw std::runtime_error("drainage 'compressible': K_f = " + std::to_string(kf_) +
+                               " Pa is too soft for this skeleton (n K/K_f = " +
+                               std::to_string(n_ * K / kf_) + " >= 1, K <= " +
+                               std::to_string(K) + " Pa): K_f must exceed n K = " +
+                               std::to_string(n_ * K) + " Pa");
+  }
   double target_volume(double u, double) override {
     u_ = u;
     return v0_ * (1.0 - n_ * u / kf_);

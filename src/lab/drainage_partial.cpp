@@ -9,12 +9,15 @@
 // Time runs on the engine's physical clock (a drainage time is physical). Dissipated energy:
 // the work of u on the expelled fluid, sum of u^2 kappa V dt.
 // Physical meaning: valves not quite closed, membrane leakage, a loading slow enough to drain.
-// Prior k in [0, 4e-8] m/s: closed valves let at most 2% drain per cycle (w tau >= 50 at
-// 0.5 Hz for H = 0.14 m and K = 30 MPa), the lab's B >= 0.98 check. Limits: one mode (the
-// pressure profile's shape is fixed), no fluid compressibility.
+// Prior k in [0, 6.5e-9] m/s: closed valves let a held pore pressure relax by at most 2% per
+// cycle, 1 - exp(-T/tau) <= 0.02 at 0.5 Hz (tau >= 99 s for H = 0.14 m and K = 30 MPa).
+// Limits: one mode (the pressure profile's shape is fixed), no fluid compressibility; the
+// explicit step needs K kappa dt_phys << 1 (checked at the start of loading).
 #include "lab/drainage.hpp"
 
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace liq::lab {
 namespace {
@@ -26,6 +29,14 @@ class Partial final : public DrainageLaw {
   Partial(double permeability, double height)
       : kappa_(std::numbers::pi * std::numbers::pi * permeability / (kGammaW * height * height)) {}
   void start(double volume, double) override { v_ = volume; }
+  // The explicit update relaxes u by K kappa dt_phys per step: it must stay well below 1.
+  void check_stable(double K, double dt_phys) const override {
+    if (K * kappa_ * dt_phys >= 0.5)
+      throw std::runtime_error("drainage 'partial': the drainage time 1/(K kappa) = " +
+                               std::to_string(1.0 / (K * kappa_)) + " s is not resolved by the " +
+                               "physical step " + std::to_string(dt_phys) + " s (K <= " +
+                               std::to_string(K) + " Pa); lower the permeability");
+  }
   double target_volume(double u, double dt_phys) override {
     const double dv = v_ * kappa_ * u * dt_phys;  // expelled this step
     drained_ += u * dv;
@@ -40,7 +51,7 @@ class Partial final : public DrainageLaw {
 
 std::vector<dem::ParamInfo> params() {
   dem::ParamInfo k{"permeability", "m/s", 0.0, 1.0, 0.0, true, "hydraulic conductivity k"};
-  k.prior_lo = 0.0, k.prior_hi = 4e-8;
+  k.prior_lo = 0.0, k.prior_hi = 6.5e-9;
   dem::ParamInfo h{"height", "m", 1e-3, 10.0, 0.14, false,
                    "the lab specimen's height, drained at both ends (paper: 140 mm)"};
   return {k, h};

@@ -6,12 +6,15 @@
 
 namespace liq::lab {
 
-FluidBoundary::FluidBoundary(LabContext& c, double volume0)
+FluidBoundary::FluidBoundary(LabContext& c, double volume0, double dt_phys)
     : c_(c), law_(make_drainage(c.spec.drainage)) {
   auto& sys = c.cell.system();
   const double solid = measure::solid_volume(sys, measure::current_contacts(sys));
   c.result.porosity0 = 1.0 - solid / c.cell.volume();
   law_->start(volume0, c.result.porosity0);
+  // The undrained axial modulus bounds the skeleton's bulk modulus (K/M = 2(1+nu)/(9(1-2nu))
+  // is below 1 for nu < 0.35).
+  law_->check_stable(c.result.modulus, dt_phys);
 }
 
 FluidBoundary::~FluidBoundary() = default;

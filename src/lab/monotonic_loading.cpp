@@ -26,7 +26,7 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
   const double rate_t1 = 1e-3 / (c.spec.time_scaling.periods_T1 * ts.T1);
   const double phys_rate = c.spec.loading.strain_rate;
   Snapshots snaps(c.spec.output, sys);
-  FluidBoundary fluid(c, v0);
+  FluidBoundary fluid(c, v0, sys.dt() * rate_t1 / phys_rate);
   double sim_time = 0, next_record = 0, sxy = 0, sxx = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (long step = 0;; ++step) {

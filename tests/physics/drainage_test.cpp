@@ -10,10 +10,12 @@
 //  - compressible fluid K_f: u/q = beta B, B = 1 / (1 + n K / K_f) (Skempton), at B ~ 0.8.
 // Each run fits u and q over cycles 3-6 to sin, cos, a constant and a drift (the loose
 // specimen's slow pore-pressure build-up), then compares the complex ratio u/q. Tolerance:
-// 0.01 of beta in amplitude and 0.02 rad in phase: at w tau = 10 the start-up transient has
-// decayed to exp(-3 * 2 pi / 10) = 0.15 of its 0.1 beta by cycle 3, and the fit over three
-// cycles takes out most of it; the skeleton's nonlinearity at 0.5% of the confining stress
-// was measured at ~1e-3 of beta (the case printed beside each check). The fluid's energy closes:
+// 0.01 of beta in amplitude and 0.02 rad in phase. At w tau = 10 the start-up transient
+// (amplitude ~0.1 beta, decaying with tau) is exp(-3 * 2 pi / 10) = 0.15 of that, 0.015 beta, at
+// cycle 3 and 0.003 beta at cycle 6; a decaying term projects onto the fitted sine and cosine
+// far less than its size (measured: the three cases and the compressible one agree with the
+// closed forms to 1e-4 of beta and 1e-3 rad, printed beside each check), so 0.01 beta holds a
+// margin for the skeleton's nonlinearity at other seeds. The fluid's energy closes:
 // its work equals what drainage dissipated (partial, to 1%), or exceeds what it stores by the
 // jitter of a boundary that follows the DEM's stress noise one step late (compressible).
 #include <gtest/gtest.h>
@@ -89,7 +91,9 @@ TEST(Drainage, PartialAndCompressibleAgainstTheLinearSkeleton) {
               std::arg(undrained.u_over_q), undrained.res.fluid_work);
   EXPECT_GT(beta, 0.2);
   EXPECT_LT(beta, 0.5);
-  EXPECT_LT(std::abs(undrained.res.fluid_work), 1e-15);  // the volume is held to round-off
+  // The volume is held to round-off (~1e-16 of V per step, 2e5 steps): against u_max V (q_a
+  // times the cell's ~1e-5 m3) that is < 1e-10.
+  EXPECT_LT(std::abs(undrained.res.fluid_work), 1e-10 * 500.0 * 1e-5);
 
   // The conductivity for a w tau at a skeleton modulus K: first nearly drained (w tau 0.01) at a
   // guess of K (a third of the undrained axial modulus: an isotropic skeleton with nu ~ 0.2),

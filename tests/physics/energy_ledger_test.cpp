@@ -6,7 +6,8 @@
 // removed by the Coulomb cap, so what remains is the integrator's own O(dt^2) error; 0.5% is
 // the issue's bound. Cases: a periodic cell under unequal strain rates (dashpots, friction; then
 // local damping too; then rolling resistance, whose moment-limit work is its own channel; then
-// Hertz-Mindlin, whose incremental shear spring books its non-conservative part as slip) and
+// Hertz-Mindlin, whose incremental shear spring books its non-conservative part as slip; then
+// rate-dependent friction) and
 // walls (a box with a moving plate; a cylinder whose radius shrinks).
 #include <gtest/gtest.h>
 
@@ -42,7 +43,8 @@ void expect_balanced(const dem::System& s, const char* what) {
   EXPECT_LT(rel, 0.005) << what;
 }
 
-void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz = false) {
+void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz = false,
+                   bool rate = false) {
   const auto pk = packing(0.62);
   auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full", mu_r});
   if (hertz) {  // the stiffness of kn = 3e8 N/m at an overlap of ~1e-6 m
@@ -51,6 +53,14 @@ void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz 
     spec.normal.params.values = {{"G", 2e10}, {"nu", 0.25}};
     spec.tangential.name = "mindlin";
     spec.tangential.params.values = {{"G", 2e10}, {"nu", 0.25}, {"mu", 0.5}};
+    spec.damping.params.values = {{"beta_n", 0.3}, {"beta_s", 0.3}};
+    model = dem::make_contact_model(spec);
+  }
+  if (rate) {  // slip rates of ~1e-3 m/s here (the engine's clock: simulated time is physical)
+    dem::ContactModelSpec spec;
+    spec.normal.params.values["kn"] = 3e8;
+    spec.tangential.name = "rate_friction";
+    spec.tangential.params.values = {{"ks", 3e8}, {"mu", 0.5}, {"a", 0.02}};
     spec.damping.params.values = {{"beta_n", 0.3}, {"beta_s", 0.3}};
     model = dem::make_contact_model(spec);
   }
@@ -79,6 +89,9 @@ TEST(EnergyLedger, PeriodicCellDashpotsAndFriction) { periodic_case(0.0, "period
 TEST(EnergyLedger, PeriodicCellAllDamping) { periodic_case(0.7, "periodic, dashpots+local+friction"); }
 TEST(EnergyLedger, PeriodicCellHertzMindlin) {
   periodic_case(0.0, "periodic, hertz+mindlin, dashpots", -1, true);
+}
+TEST(EnergyLedger, PeriodicCellRateFriction) {
+  periodic_case(0.0, "periodic, rate_friction, dashpots", -1, false, true);
 }
 TEST(EnergyLedger, PeriodicCellRollingResistance) {
   periodic_case(0.0, "periodic, dashpots+friction+rrlinear", 0.1);

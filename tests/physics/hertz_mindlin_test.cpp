@@ -16,6 +16,7 @@
 #include <numbers>
 
 #include "dem/models/gravity.hpp"
+#include "dem/models/tangential_mindlin.hpp"
 #include "support/dem_fixtures.hpp"
 
 namespace liq::test {
@@ -137,6 +138,43 @@ TEST(HertzMindlin, MindlinTangentialStiffnessFromTheRockingFrequency) {
   // normal overlap stays at d0 (no normal motion), so 1e-3 covers only round-off and the
   // crossing interpolation.
   EXPECT_NEAR(measured, period, 1e-3 * period);
+}
+
+TEST(HertzMindlin, AnUnloadingContactGivesBackNoMoreThanItStored) {
+  // A sheared contact whose normal overlap then cycles down and up with the tangential
+  // displacement held: without the rescale on unloading, 0.5 |Fs|^2 / k_t would grow as k_t
+  // falls (energy from nothing); with it, the law's booked dissipation is >= 0 at every step.
+  const dem::MindlinTangential law(1e9, 0.25, 0.5);
+  dem::PairCoefficients pc;
+  pc.rbar = 1e-3;
+  law.fill(pc);
+  dem::ContactState<double> s{};
+  s.c = dem::coeff_of(pc);
+  s.n = {0, 0, 1};
+  s.fn_spring = 10.0;  // far from the Coulomb limit throughout
+  double h[3] = {0, 0, 0};
+  auto step = [&](double d, double dus) {
+    s.overlap_prev = s.overlap;
+    s.overlap = d;
+    s.ks_tangent = law.tangent_stiffness(s.c, d);
+    s.dus = {dus, 0, 0};
+    return law.compute(s, h).slip;
+  };
+  s.overlap = 1e-6;
+  step(1e-6, 1e-8);  // shear it
+  double worst = 0, total = 0;
+  for (int cycle = 0; cycle < 5; ++cycle)
+    for (int k = 0; k <= 100; ++k) {
+      const double d = 1e-6 * (1.0 - 0.5 * std::sin(std::numbers::pi * k / 100.0));
+      const double w = step(d, 0.0);
+      worst = std::min(worst, w);
+      total += w;
+    }
+  const double stored = law.energy(s.c, s.overlap, h);
+  std::printf("normal unload-reload, shear held: worst step %.3g J, total booked %.3g J, stored "
+              "%.3g J\n", worst, total, stored);
+  EXPECT_GE(worst, -1e-24);  // round-off of J-scale 1e-13 energies
+  EXPECT_GT(total, 0.0);     // each unloading lets some of the stored energy go
 }
 
 }  // namespace

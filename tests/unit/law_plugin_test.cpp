@@ -15,6 +15,7 @@
 #include "dem/models/normal_hertz.hpp"
 #include "dem/models/rolling_linear.hpp"
 #include "dem/models/tangential_mindlin.hpp"
+#include "dem/models/tangential_rate.hpp"
 #include "dem/models/registry.hpp"
 #include "lab/dense_packing.hpp"
 #include "support/dem_fixtures.hpp"
@@ -37,6 +38,11 @@ struct HertzCopy : dem::HertzNormal {
 struct MindlinCopy : dem::MindlinTangential {
   static constexpr const char* kName = "mindlin_copy";
   using dem::MindlinTangential::MindlinTangential;
+};
+
+struct RateCopy : dem::RateTangential {
+  static constexpr const char* kName = "rate_friction_copy";
+  using dem::RateTangential::RateTangential;
 };
 
 struct RollingCopy : dem::LinearRolling {
@@ -70,7 +76,7 @@ struct TestRolling {
 
 const bool registered = dem::register_law<LinearCopy>() && dem::register_law<TestRolling>() &&
                         dem::register_law<RollingCopy>() && dem::register_law<HertzCopy>() &&
-                        dem::register_law<MindlinCopy>();
+                        dem::register_law<MindlinCopy>() && dem::register_law<RateCopy>();
 
 dem::ContactModel model(const std::string& normal, const std::string& rolling, double kr = 0) {
   dem::ContactModelSpec spec;
@@ -163,6 +169,24 @@ TEST(LawPlugin, HertzMindlinRunsInLanesAsOneContactAtATime) {
   EXPECT_TRUE(dem::lane_path_covers(lanes));
   EXPECT_FALSE(dem::lane_path_covers(scalar));
   expect_same_loads(sheared_packing_loads(lanes), sheared_packing_loads(scalar));
+}
+
+TEST(LawPlugin, RateFrictionRunsInLanesAsOneContactAtATime) {
+  ASSERT_TRUE(registered);
+  auto rate = [](const std::string& name) {
+    dem::ContactModelSpec spec;
+    spec.normal.params.values["kn"] = 3e8;
+    spec.tangential.name = name;
+    spec.tangential.params.values = {{"ks", 3e8}, {"mu", 0.5}, {"a", 0.02}};
+    spec.damping.params.values = {{"beta_n", 0.2}, {"beta_s", 0.1}};
+    spec.rolling.name = "rrlinear";
+    spec.rolling.params.values["mu_r"] = 0.05;
+    return dem::make_contact_model(spec);
+  };
+  EXPECT_TRUE(dem::lane_path_covers(rate("rate_friction")));
+  EXPECT_FALSE(dem::lane_path_covers(rate("rate_friction_copy")));
+  expect_same_loads(sheared_packing_loads(rate("rate_friction")),
+                    sheared_packing_loads(rate("rate_friction_copy")));
 }
 
 TEST(LawPlugin, RollingLawFromItsOwnFileActs) {

@@ -119,6 +119,12 @@ ContactModel make_contact_model(const ContactModelSpec& spec) {
   m.tangential =
       make_slot<std::shared_ptr<const TangentialSlotLaw>>(Slot::tangential, spec.tangential);
   m.rolling = make_slot<std::shared_ptr<const RollingSlotLaw>>(Slot::rolling, spec.rolling);
+  const auto kappa = spec.tangential.params.values.find("kappa");
+  if (kappa != spec.tangential.params.values.end() && kappa->second > 0 &&
+      !find_law(Slot::normal, spec.normal.name)->constant_stiffness)
+    throw Error("tangential law '" + spec.tangential.name + "': kappa sets ks = kn/kappa from a " +
+                "constant normal stiffness, which normal law '" + spec.normal.name +
+                "' does not have; give ks (N/m) or use tangential law 'mindlin'");
   if (find_law(Slot::rolling, spec.rolling.name)->needs_constant_shear &&
       !find_law(Slot::tangential, spec.tangential.name)->constant_stiffness)
     throw Error("rolling law '" + spec.rolling.name + "' derives its stiffness from a constant " +

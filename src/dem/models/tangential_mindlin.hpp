@@ -4,11 +4,13 @@
 // 2011):
 //   Fs <- R*Fs - k_t*dus,   k_t = 8 G* a,   a = sqrt(R* d),   |Fs| <= mu * Fn_spring,
 //   1/G* = (2 - nu)/G per sphere (twice that for two like spheres; once against a rigid wall).
-// R carries the force into the new tangent plane (as coulomb). The incremental spring with a
-// stiffness that changes with the overlap does not conserve energy by itself: each step the law
-// books, besides the Coulomb cap's work, the difference between the work done on the spring,
-// -(Fs_old + Fs_new)/2 . dus, and the change of 0.5 |Fs|^2 / k_t, as its dissipation (the
-// tangential ledger channel, `slip`; it may be negative while the contact loads).
+// R carries the force into the new tangent plane (as coulomb). When the normal load falls
+// (k_t below the last step's), the force is first scaled by k_t/k_t,old (LAMMPS GRANULAR's
+// mindlin_rescale), so an unloading contact never gives back more than it stored (the known
+// energy defect of incremental Mindlin springs; Thornton et al. 2013). The law books, besides
+// the Coulomb cap's work, the difference between the work done on the spring,
+// -(Fs_old + Fs_new)/2 . dus, and the change of 0.5 |Fs|^2 / k_t as its dissipation (the
+// tangential ledger channel, `slip`): with the rescale it is >= 0 on loading and unloading.
 // Physical meaning: the shear stiffness of a contact grows with its normal force as the normal
 // one does. Limits: no Mindlin-Deresiewicz micro-slip annulus (the unloading correction).
 // The pair constant ks holds 8 G* sqrt(R*) (N/m^1.5), not a stiffness.
@@ -60,7 +62,9 @@ struct MindlinTangential {
     const V3<T> old{h[0], h[1], h[2]};
     const T kt = s.ks_tangent;
     const T kt_old = s.c.ks * lane_sqrt(s.overlap_prev);
-    const V3<T> fs = rotate_into_tangent_plane(old, s.n, s.twist);
+    V3<T> fs = rotate_into_tangent_plane(old, s.n, s.twist);
+    const auto unloading = kt < kt_old;
+    if (any_lane(unloading)) fs = (unloading ? kt / (kt_old > zero ? kt_old : one) : one) * fs;
     const V3<T> trial = fs - kt * s.dus;
     const T limit = mu * s.fn_spring;
     const T f2 = dot(trial, trial);
