@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "dem/effect.hpp"
 #include "dem/models/registry.hpp"
 #include "io/drainage_laws.hpp"
 #include "liq/version.hpp"
@@ -59,6 +60,10 @@ bool reads_physical_clock(const io::ReplicaSpec& spec) {
   const io::MaterialSpec& m = spec.material;
   const io::DrainageDeclaration* d = io::find_drainage_law(spec.drainage.law);
   if (d && d->reads_clock) return true;
+  for (const auto& e : m.effects) {
+    const dem::EffectEntry* entry = dem::find_effect(e.name);
+    if (entry && entry->reads_clock) return true;
+  }
   for (const dem::ContactModelSpec* c : {&m.contact, &m.wall_contact})
     for (auto [slot, law] : {std::pair{dem::Slot::normal, &c->normal},
                              std::pair{dem::Slot::damping, &c->damping},

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dem/effect.hpp"
 #include "io/config_reader.hpp"
 #include "io/drainage_laws.hpp"
 
@@ -87,6 +88,30 @@ MaterialSpec read_material(ConfigReader& r) {
     m.wall_contact.tangential.params.values["mu"] = 0.0;
   }
   m.local_damping = r.number("local_damping", closed(0.0, 0.999, ""), 0.0);
+  if (r.has("effects")) {  // absent: none, and no entry (the id of today's replicas)
+    const YAML::Node list = r.node()["effects"];
+    r.accept("effects");
+    if (!list.IsSequence())
+      throw ConfigError(r.where("effects") + ": must be a list of {effect: <name>, <key>: <value>}");
+    std::vector<std::string> names;
+    for (const auto& e : dem::registered_effects()) names.push_back(e.name);
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      ConfigReader item(list[i], r.file(), "effects[" + std::to_string(i + 1) + "]",
+                        YAML::Node(YAML::NodeType::Map));
+      MaterialSpec::Effect e;
+      e.name = item.choice("effect", names);
+      for (const auto& p : dem::find_effect(e.name)->params) {
+        item.accept(p.key);
+        e.params.values[p.key] =
+            item.has(p.key) ? item.number(p.key, closed(p.min, p.max, p.unit)) : p.default_value;
+      }
+      item.finish();
+      resolved.push_back(item.resolved());
+      m.effects.push_back(e);
+    }
+    r.resolved()["effects"] = resolved;
+  }
   return m;
 }
 

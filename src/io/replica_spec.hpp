@@ -26,6 +26,12 @@ struct MaterialSpec {
   dem::ContactModelSpec contact;
   dem::ContactModelSpec wall_contact;
   double local_damping = 0;     // Cundall alpha, [0, 1)
+  // Particle effects (dem/effect.hpp), each validated against its declaration; none by default.
+  struct Effect {
+    std::string name;
+    dem::LawParams params;
+  };
+  std::vector<Effect> effects;
 };
 
 struct SpecimenSpec {

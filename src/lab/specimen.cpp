@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "dem/effect.hpp"
 #include "lab/grading.hpp"
 #include "lab/random_addition.hpp"
 #include "measure/contacts.hpp"
@@ -92,6 +93,7 @@ Built build(const io::MaterialSpec& m, const io::SpecimenSpec& s, long particles
   // Preparation and consolidation have no physical duration: rate effects act at their
   // quasi-static limit until the loading stage sets the lab's clock.
   system->set_physical_clock({0.0, 0.0});
+  for (const auto& e : m.effects) system->add_effect(dem::make_effect(e.name, e.params));
   Built b;
   b.d50 = grading.d50();
   if (s.geometry == "periodic") {

@@ -144,6 +144,22 @@ TEST(ConfigErrors, ContactLawKeysAreCheckedAgainstTheLaw) {
     expect_all(what, {m + ":", "rrlinear", "mindlin", "coulomb"});
   }
   {
+    const std::string m = material_with(
+        "local_damping: 0.7", "local_damping: 0.7\neffects: [{effect: fluid_drag, eat: 1.0e-3}]");
+    expect_all(error_of(quick_beside(m)), {m + ":" + std::to_string(line_of(m, "eat")) + ":",
+                                           "effects[1].eat", "did you mean 'eta'"});
+  }
+  {
+    const std::string m = material_with(
+        "local_damping: 0.7", "local_damping: 0.7\neffects: [{effect: fluid_drug}]");
+    expect_all(error_of(quick_beside(m)), {m + ":", "fluid_drug", "fluid_drag"});
+  }
+  {
+    const std::string m = material_with(
+        "local_damping: 0.7", "local_damping: 0.7\neffects: [{effect: fluid_drag, eta: -1.0}]");
+    expect_all(error_of(quick_beside(m)), {m + ":", "eta", "outside [0, 10] Pa s"});
+  }
+  {
     const std::string m = material_with("  normal: {law: linear, E_c: 1.5e8}",
                                         "  normal: {law: hertz, G: 1.0e9, nu: 0.7}");
     expect_all(error_of(quick_beside(m)),

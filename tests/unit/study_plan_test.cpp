@@ -56,9 +56,11 @@ TEST(StudyPlan, FrequencyEntersTheIdWhenAPartReadsTheClock) {
   ASSERT_NE(mat.find(from), std::string::npos);
   for (const char* c : {"quick.yaml", "monotonic_cu.yaml"})
     fs::copy_file(test::config_path(c), dir / c, fs::copy_options::overwrite_existing);
-  auto ids = [&](const std::string& tangential, const std::string& test) {
+  auto ids = [&](const std::string& tangential, const std::string& test,
+                 const std::string& appended = "") {
     std::string m = mat;
     m.replace(m.find(from), from.size(), tangential);
+    m += appended;
     std::ofstream(dir / "materials" / "silty_sand_modulus.yaml") << m;
     std::vector<std::string> out;
     const bool cyclic = test == std::string("cyclic");
@@ -78,6 +80,10 @@ TEST(StudyPlan, FrequencyEntersTheIdWhenAPartReadsTheClock) {
     EXPECT_NE(on[0], on[1]) << test;
     EXPECT_NE(on[1], on[2]) << test;
     EXPECT_NE(on[0], on[2]) << test;
+    const auto drag = ids(from, test, "\neffects: [{effect: fluid_drag, eta: 1.0e-3}]\n");
+    EXPECT_NE(drag[0], drag[1]) << test;
+    EXPECT_NE(drag[1], drag[2]) << test;
+    EXPECT_NE(drag[0], off[0]) << test << ": the effect enters the id";
   }
 }
 
