@@ -1,6 +1,6 @@
 #pragma once
-// Per-particle physical effects (gravity, later pore-fluid drag): an item in a list the engine
-// applies after the contacts, each step. An effect adds forces and torques into its own
+// Physical effects on particles (gravity, pore-fluid drag, lubrication between near neighbours):
+// an item in a list the engine applies after the contacts, each step. An effect adds forces and torques into its own
 // buffers; the engine adds them to the particles and books their work in the effect's own
 // ledger channel, so the integrator never changes for a new effect. An effect owns its
 // parameters, their defaults (off) and validation; it registers itself from its own file.
@@ -16,17 +16,23 @@
 
 namespace liq::dem {
 
+class ContactList;
+
 struct EffectContext {
   double time = 0;                     // s, simulated, of this force evaluation
   PhysicalClock clock;                 // the lab's physical time and rate
   double dt = 0;                       // s
   const PeriodicCell* cell = nullptr;  // null without a periodic cell
+  const ContactList* pairs = nullptr;  // the Verlet pairs, holding every pair within pair_reach
 };
 
 class Effect {
  public:
   virtual ~Effect() = default;
   virtual std::string name() const = 0;
+  // The gap, m, up to which this effect acts between two spheres: the neighbour list then holds
+  // every pair closer than it (on top of the skin). 0: the effect acts on single particles.
+  virtual double pair_reach(const Particles&) const { return 0; }
   // Adds this effect's force and torque on every particle (buffers are zeroed and sized).
   virtual void add_forces(const Particles& p, const EffectContext& ctx, std::vector<Vec3>& force,
                           std::vector<Vec3>& torque) = 0;

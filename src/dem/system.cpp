@@ -127,6 +127,22 @@ void System::rebuild() {
   if (resort) last_resort_ = steps_;
   search_.build(particles_, cell(), walls_, particle_model_, wall_model_, skin_, resort, pairs_,
                 wall_contacts_);
+  // An effect between near neighbours gets its own list, the contacts' skin widened by its reach
+  // (the contacts' list, builds and steps stay those without the effect). Until the contacts'
+  // trigger fires a pair's gap shrinks by less than skin + reach' * affine, affine < skin /
+  // (2 r_max + skin), so reach' = reach (2 r_max + skin) / (2 r_max) keeps every pair within
+  // `reach` in it.
+  double reach = 0;
+  for (const auto& e : effects_) reach = std::max(reach, e->pair_reach(particles_));
+  if (reach > 0) {
+    double rmax = 0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) rmax = std::max(rmax, particles_.radius(i));
+    reach *= (2 * rmax + skin_) / (2 * rmax);
+    std::vector<WallContacts> no_walls;
+    near_search_.build(particles_, cell(), {}, particle_model_, wall_model_, skin_ + reach, false,
+                       near_pairs_, no_walls);
+  }
+  has_near_pairs_ = reach > 0;
   const std::size_t n = particles_.size();
   disp_.assign(n, Rec4{});
   max_disp2_ = 0;
@@ -184,7 +200,7 @@ void System::compute_forces() {
   compute_pair_forces(particle_model_, ctx, pairs_, particles_, sums_);
   compute_wall_forces(wall_model_, ctx, walls_, wall_contacts_, particles_, sums_);
 
-  const EffectContext ectx{time_, clock_, dt_, cell()};
+  const EffectContext ectx{time_, clock_, dt_, cell(), has_near_pairs_ ? &near_pairs_ : &pairs_};
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     std::fill(effect_f_[e].begin(), effect_f_[e].end(), Vec3::Zero());
     std::fill(effect_t_[e].begin(), effect_t_[e].end(), Vec3::Zero());

@@ -104,6 +104,9 @@ class System {
   std::vector<std::unique_ptr<Effect>> effects_;
   NeighborSearch search_;
   PairList pairs_;
+  NeighborSearch near_search_;  // pairs within an effect's reach (lubrication), when one has it
+  PairList near_pairs_;
+  bool has_near_pairs_ = false;
   std::vector<WallContacts> wall_contacts_;
 
   TimestepPolicy policy_;

@@ -7,7 +7,8 @@
 // the bound. Cases: a periodic cell under unequal strain rates (dashpots, friction; then
 // local damping too; then rolling resistance, whose moment-limit work is its own channel; then
 // Hertz-Mindlin, whose incremental shear spring books its non-conservative part as slip; then
-// rate-dependent friction) and
+// rate-dependent friction; then the pore fluid's drag and lubrication, whose work is their own
+// channels) and
 // walls (a box with a moving plate; a cylinder whose radius shrinks).
 #include <gtest/gtest.h>
 
@@ -16,6 +17,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "dem/models/fluid_drag.hpp"
+#include "dem/models/lubrication.hpp"
 #include "lab/dense_packing.hpp"
 #include "support/dem_fixtures.hpp"
 
@@ -44,7 +47,7 @@ void expect_balanced(const dem::System& s, const char* what) {
 }
 
 void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz = false,
-                   bool rate = false) {
+                   bool rate = false, bool fluid = false) {
   const auto pk = packing(0.62);
   auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3, "full", mu_r});
   if (hertz) {  // the stiffness of kn = 3e8 N/m at an overlap of ~1e-6 m
@@ -68,6 +71,10 @@ void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz 
   s.set_periodic_cell(pk.size());
   for (std::size_t i = 0; i < pk.r.size(); ++i) s.add_particle(pk.x[i] - pk.lo, pk.r[i], 2640);
   s.set_local_damping(alpha);
+  if (fluid) {  // a viscous fluid (1000 Pa s): its work is a share of the ledger above the tolerance
+    s.add_effect(std::make_unique<dem::FluidDrag>(1000.0, 0.0));
+    s.add_effect(std::make_unique<dem::Lubrication>(1000.0, 0.03, 1.0));
+  }
   s.step();
   s.reset_ledger();  // the ledger starts after preparation
   const long steps = 20000;
@@ -83,6 +90,11 @@ void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz 
   if (mu_r >= 0) {
     EXPECT_GT(s.ledger().rolling_slip, 0) << "no contact reached its moment limit";
   }
+  if (fluid) {
+    const auto& e = s.ledger().effect_work;
+    std::printf("  fluid work: drag %.4g J, lubrication %.4g J\n", e[0].second, e[1].second);
+    for (const auto& w : e) EXPECT_LT(w.second, -0.005 * s.ledger().boundary_work_abs) << w.first;
+  }
 }
 
 TEST(EnergyLedger, PeriodicCellDashpotsAndFriction) { periodic_case(0.0, "periodic, dashpots+friction"); }
@@ -92,6 +104,9 @@ TEST(EnergyLedger, PeriodicCellHertzMindlin) {
 }
 TEST(EnergyLedger, PeriodicCellRateFriction) {
   periodic_case(0.0, "periodic, rate_friction, dashpots", -1, false, true);
+}
+TEST(EnergyLedger, PeriodicCellPoreFluid) {
+  periodic_case(0.0, "periodic, dashpots+friction+fluid", -1, false, false, true);
 }
 TEST(EnergyLedger, PeriodicCellRollingResistance) {
   periodic_case(0.0, "periodic, dashpots+friction+rrlinear", 0.1);
