@@ -3,7 +3,8 @@
 # the same packings of the quick replica, and rate friction at three frequencies. Prints each
 # study's effects table: the paired change of ln N_L per level with its 95% CI over packings.
 # Usage: bash bench/effects/run.sh [packings] [cycle limit] [study...]; defaults 8, 30, all
-# (rolling, rate_friction, fluid_drag).
+# (rolling, hertz_mindlin, rate_friction, fluid_drag, viscous, partial_drainage,
+# compressibility).
 # CI runs `bash bench/effects/run.sh 2 3 rolling` (a reduced but real run).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -11,7 +12,8 @@ packings=${1:-8}
 cycles=${2:-30}
 shift $(( $# > 2 ? 2 : $# )) || true
 studies=("$@")
-((${#studies[@]})) || studies=(rolling rate_friction fluid_drag)
+((${#studies[@]})) || studies=(rolling hertz_mindlin rate_friction fluid_drag viscous partial_drainage
+                               compressibility)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 out=build/bench-effects
 mkdir -p "$out"

@@ -2,7 +2,10 @@
 // radii uniform in [1.25, 1.75] mm, 2640 kg/m3, kn = ks = 3e8 N/m, mu = 0.5, a normal dashpot
 // giving e = 0.5, no shear dashpot, no local damping, dt = 5e-8 s. The peer decks in
 // bench/peers run the same packing file with the same law. `--law` times another shipped
-// contact model on the same packing: `rolling` adds PFC rrlinear (mu_r = 0.3).
+// contact model on the same packing: `rolling` adds PFC rrlinear (mu_r = 0.3), `hertz_mindlin`
+// replaces the springs by Hertz-Mindlin (G = 2e10 Pa, nu = 0.25: about kn = 3e8 N/m at this
+// packing's overlaps), `rate_friction` the Coulomb limit by the rate law (a = 0.02), and
+// `lubrication` adds the squeeze film (eta = 1e-3 Pa s) to the baseline.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "dem/contact_forces.hpp"
+#include "dem/effect.hpp"
 #include "dem/models/registry.hpp"
 #include "dem/system.hpp"
 #include "io/packing_file.hpp"
@@ -62,9 +66,19 @@ int run_bench(const BenchOptions& o) {
   if (o.law == "rolling") {
     spec.rolling.name = "rrlinear";
     spec.rolling.params.values["mu_r"] = 0.3;
+  } else if (o.law == "hertz_mindlin") {
+    spec.normal.name = "hertz";
+    spec.normal.params.values = {{"G", 2e10}, {"nu", 0.25}};
+    spec.tangential.name = "mindlin";
+    spec.tangential.params.values = {{"G", 2e10}, {"nu", 0.25}, {"mu", 0.5}};
+  } else if (o.law == "rate_friction") {
+    spec.tangential.name = "rate_friction";
+    spec.tangential.params.values["a"] = 0.02;
   }
   const auto model = dem::make_contact_model(spec);
   dem::System sys(model, model);
+  if (o.law == "lubrication")
+    sys.add_effect(dem::make_effect("lubrication", {{{"eta", 1e-3}}, {}}));
   sys.set_periodic_cell(packing.size());
   double v_solid = 0;
   for (std::size_t i = 0; i < packing.r.size(); ++i) {
@@ -108,8 +122,11 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--write-packing", o->write_packing, "write the packing used, for the peers");
   cmd->add_option("--seed", o->seed, "seed of the generated packing");
   cmd->add_option("--skin", o->skin, "Verlet skin, m")->check(CLI::PositiveNumber);
-  cmd->add_option("--law", o->law, "contact model: baseline (PFC linear) or rolling (+ rrlinear)")
-      ->check(CLI::IsMember({"baseline", "rolling"}));
+  cmd->add_option("--law", o->law,
+                  "contact model: baseline (PFC linear), rolling (+ rrlinear), hertz_mindlin, "
+                  "rate_friction, or lubrication (baseline + the squeeze film)")
+      ->check(CLI::IsMember({"baseline", "rolling", "hertz_mindlin", "rate_friction",
+                             "lubrication"}));
   cmd->callback([o] {
     const int rc = run_bench(*o);
     if (rc) throw CLI::RuntimeError(rc);

@@ -33,6 +33,10 @@ class Effect {
   // The gap, m, up to which this effect acts between two spheres: the neighbour list then holds
   // every pair closer than it (on top of the skin). 0: the effect acts on single particles.
   virtual double pair_reach(const Particles&) const { return 0; }
+  // The power, W, of the last add_forces' pair forces through the cell's affine deformation
+  // (sum of f n . (rate o l)): a pair force that sees the affine approach dissipates it too; the
+  // ledger books it in the effect's channel and, as work of the deformation, in the boundary's.
+  virtual double affine_power() const { return 0; }
   // Adds this effect's force and torque on every particle (buffers are zeroed and sized).
   virtual void add_forces(const Particles& p, const EffectContext& ctx, std::vector<Vec3>& force,
                           std::vector<Vec3>& torque) = 0;

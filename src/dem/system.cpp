@@ -62,6 +62,15 @@ std::size_t System::add_wall(Wall wall) {
 void System::add_effect(std::unique_ptr<Effect> effect) {
   ledger_.effect_work.emplace_back(effect->name(), 0.0);
   effects_.push_back(std::move(effect));
+  dirty_ = true;  // its buffers, and a near-pair list if it has a reach
+}
+
+void System::set_physical_clock(const PhysicalClock& c) {
+  // The near-pair list is built only while the clock runs (pair effects are off at rate 0).
+  if (c.quasi_static() != clock_.quasi_static())
+    for (const auto& e : effects_)
+      if (e->pair_reach(particles_) > 0) dirty_ = true;
+  clock_ = c;
 }
 
 void System::set_skin(double skin) {
@@ -133,7 +142,8 @@ void System::rebuild() {
   // (2 r_max + skin), so reach' = reach (2 r_max + skin) / (2 r_max) keeps every pair within
   // `reach` in it.
   double reach = 0;
-  for (const auto& e : effects_) reach = std::max(reach, e->pair_reach(particles_));
+  if (!clock_.quasi_static())
+    for (const auto& e : effects_) reach = std::max(reach, e->pair_reach(particles_));
   if (reach > 0) {
     double rmax = 0;
     for (std::size_t i = 0; i < particles_.size(); ++i) rmax = std::max(rmax, particles_.radius(i));
@@ -143,6 +153,7 @@ void System::rebuild() {
                        near_pairs_, no_walls);
   }
   has_near_pairs_ = reach > 0;
+  if (!has_near_pairs_) near_pairs_ = PairList{};
   const std::size_t n = particles_.size();
   disp_.assign(n, Rec4{});
   max_disp2_ = 0;
@@ -200,7 +211,7 @@ void System::compute_forces() {
   compute_pair_forces(particle_model_, ctx, pairs_, particles_, sums_);
   compute_wall_forces(wall_model_, ctx, walls_, wall_contacts_, particles_, sums_);
 
-  const EffectContext ectx{time_, clock_, dt_, cell(), has_near_pairs_ ? &near_pairs_ : &pairs_};
+  const EffectContext ectx{time_, clock_, dt_, cell(), has_near_pairs_ ? &near_pairs_ : nullptr};
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     std::fill(effect_f_[e].begin(), effect_f_[e].end(), Vec3::Zero());
     std::fill(effect_t_[e].begin(), effect_t_[e].end(), Vec3::Zero());
@@ -271,7 +282,10 @@ void System::advance() {
     double power = 0;
     for (std::size_t i = 0; i < particles_.size(); ++i)
       power += effect_f_[e][i].dot(vbar_[i].vec()) + effect_t_[e][i].dot(wbar_[i].vec());
-    ledger_.effect_work[e].second += power * dt;
+    const double affine = effects_[e]->affine_power() * dt;
+    ledger_.effect_work[e].second += power * dt + affine;
+    ledger_.boundary_work -= affine;
+    ledger_.boundary_work_abs += std::abs(affine);
   }
 
   time_ += dt;

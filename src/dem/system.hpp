@@ -70,6 +70,8 @@ class System {
   std::vector<Wall>& walls() { return walls_; }
   const std::vector<Wall>& walls() const { return walls_; }
   const PairList& pairs() const { return pairs_; }
+  // Pairs within a pair effect's reach (lubrication), while the clock runs; else empty.
+  const PairList& near_pairs() const { return near_pairs_; }
   const std::vector<WallContacts>& wall_contacts() const { return wall_contacts_; }
   const ContactModel& particle_model() const { return particle_model_; }
   const ContactModel& wall_model() const { return wall_model_; }
@@ -82,7 +84,7 @@ class System {
   // The lab's physical clock (physical_clock.hpp): it advances by rate*dt each step; the lab
   // sets the rate (and may reset the time) between steps.
   const PhysicalClock& physical_clock() const { return clock_; }
-  void set_physical_clock(const PhysicalClock& c) { clock_ = c; }
+  void set_physical_clock(const PhysicalClock& c);
   long steps() const { return steps_; }
   double dt() const { return dt_; }
   double critical_timestep() const { return dt_crit_; }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dem/effect.hpp"
+#include "dem/error.hpp"
 #include "io/config_reader.hpp"
 #include "io/drainage_laws.hpp"
 
@@ -107,6 +108,11 @@ MaterialSpec read_material(ConfigReader& r) {
             item.has(p.key) ? item.number(p.key, closed(p.min, p.max, p.unit)) : p.default_value;
       }
       item.finish();
+      try {  // an effect's checks among its parameters (lubrication: h_min < h_cut)
+        dem::make_effect(e.name, e.params);
+      } catch (const dem::Error& x) {
+        throw ConfigError(item.where("effect") + ": " + x.what());
+      }
       resolved.push_back(item.resolved());
       m.effects.push_back(e);
     }

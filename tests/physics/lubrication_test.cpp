@@ -17,9 +17,12 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <set>
+#include <utility>
 
 #include "dem/error.hpp"
 #include "dem/models/lubrication.hpp"
+#include "lab/dense_packing.hpp"
 #include "support/dem_fixtures.hpp"
 
 namespace liq::test {
@@ -35,26 +38,31 @@ struct Approach {
   double stop_gap = 0, max_error = 0, change_outside = 0, work = 0, kinetic_change = 0;
 };
 
-// Two spheres closing at v0 from gap h0; follows them until they are at rest (or touch).
-Approach approach(double v0, double h0, double clock, double dt) {
+// Two spheres (radii kR and beta kR) closing at v0 from gap h0; follows them until they are at
+// rest (or touch).
+Approach approach(double v0, double h0, double clock, double dt, double beta = 1.0) {
   const auto model = linear_model({1e6, 1e6, 0.5});
   dem::System s(model, model);
-  s.add_particle(Vec3(0, 0, 0), kR, kRho, Vec3(0.5 * v0, 0, 0));
-  s.add_particle(Vec3(2 * kR + h0, 0, 0), kR, kRho, Vec3(-0.5 * v0, 0, 0));
+  const double r2 = beta * kR, m1 = sphere_mass(kR, kRho), m2 = sphere_mass(r2, kRho);
+  // Velocities with zero total momentum, closing at v0.
+  s.add_particle(Vec3(0, 0, 0), kR, kRho, Vec3(v0 * m2 / (m1 + m2), 0, 0));
+  s.add_particle(Vec3(kR + r2 + h0, 0, 0), r2, kRho, Vec3(-v0 * m1 / (m1 + m2), 0, 0));
   s.add_effect(std::make_unique<dem::Lubrication>(kEta, kHmin, kHcut));
   s.set_skin(1e-3 * kHcut * kRs);  // the list alone would miss the pair until h < skin
   s.set_timestep({dt, 0.2});
   s.set_physical_clock({0.0, clock});
-  const double mstar = 0.5 * sphere_mass(kR, kRho), K = kC / (clock * mstar);
-  const double hc = kHcut * kRs;
+  // Jeffrey's squeeze coefficient of spheres a and beta a: 6 pi eta a^2 beta^2/(1 + beta)^2 / h.
+  const double c = 6 * std::numbers::pi * kEta * kR * kR * beta * beta / ((1 + beta) * (1 + beta));
+  const double mstar = m1 * m2 / (m1 + m2), K = c / (clock * mstar);
+  const double rs = kR * r2 / (kR + r2), hc = kHcut * rs;
   Approach a;
   s.step();
   s.reset_ledger();
   for (long k = 0; k < 10000000; ++k) {
     const auto& p = s.particles();
-    const double h_before = (p.position(1) - p.position(0)).norm() - 2 * kR;
+    const double h_before = (p.position(1) - p.position(0)).norm() - kR - r2;
     s.step();
-    const double h = (p.position(1) - p.position(0)).norm() - 2 * kR;
+    const double h = (p.position(1) - p.position(0)).norm() - kR - r2;
     const double v = p.velocity(0).x() - p.velocity(1).x();  // approach speed, half step
     if (h_before >= hc) {
       a.change_outside = std::max(a.change_outside, std::abs(v - v0));  // force taken at h_before
@@ -64,7 +72,7 @@ Approach approach(double v0, double h0, double clock, double dt) {
     const double hm = 0.5 * (h + h_before);
     const double expected = v0 - K * (std::log(hc / hm) - (hc - hm) / hc);
     a.max_error = std::max(a.max_error, std::abs(v - expected) / v0);
-    if (v < 1e-6 * v0 || h <= kHmin * kRs) {
+    if (v < 1e-6 * v0 || h <= kHmin * rs) {
       a.stop_gap = h;
       break;
     }
@@ -106,6 +114,17 @@ TEST(Lubrication, SqueezeFilmStopsTheApproachWhereTheClosedFormSays) {
     stops[c++] = a.stop_gap;
   }
   EXPECT_GT(stops[0], 5 * stops[1]);  // ten times less film at clock 10 stops far closer
+
+  // Unequal spheres (radii a and 2a): R* = 2a/3, against Jeffrey's coefficient written in beta.
+  const double beta = 2.0, r2 = beta * kR, m2 = sphere_mass(r2, kRho), m1 = sphere_mass(kR, kRho);
+  const double rs = kR * r2 / (kR + r2), hc2 = kHcut * rs, mst = m1 * m2 / (m1 + m2);
+  const double c2 = 6 * std::numbers::pi * kEta * kR * kR * beta * beta / ((1 + beta) * (1 + beta));
+  const double target2 = 0.3 * hc2, K2 = c2 / mst;
+  const double v2 = K2 * (std::log(hc2 / target2) - (hc2 - target2) / hc2);
+  const Approach b = approach(v2, 1.5 * hc2, 1.0, 1e-3 * mst * target2 / c2, beta);
+  std::printf("radii a, 2a: stops at h = %.6g m (closed form %.6g m)\n", b.stop_gap, target2);
+  EXPECT_NEAR(b.stop_gap, target2, 5e-3 * target2);
+  EXPECT_LT(b.max_error, 5e-3);
 }
 
 TEST(Lubrication, InsideTheRoughnessTheFilmHoldsItsValueAtHmin) {
@@ -142,6 +161,114 @@ TEST(Lubrication, SeesTheAffineApproachAcrossThePeriodicBoundary) {
   // The first step moved the gap by |rate| dt l ~ 2e-11 m, ~1e-6 of h.
   EXPECT_NEAR(p.force(0).x(), f, 1e-5 * f);
   EXPECT_NEAR(p.force(1).x(), -f, 1e-5 * f);
+}
+
+// A dense packing in a cell compressed along x and stretched along y, with a skin far below the
+// film's reach and a re-sort at every list build: at every step each pair whose gap is below h_c
+// (by brute force over all pairs, minimum image) must be in the engine's near-pair list.
+dem::System sheared_packing(bool film, double eta) {
+  lab::DensePackingSpec spec;
+  spec.particles = 300;
+  spec.seed = 5;
+  spec.solid_fraction = 0.6;
+  const auto pk = lab::make_dense_packing(spec, nullptr);
+  const auto model = linear_model({3e8, 3e8, 0.5, 0.3, 0.3});
+  dem::System s(model, model);
+  s.set_periodic_cell(pk.size());
+  for (std::size_t i = 0; i < pk.r.size(); ++i) s.add_particle(pk.x[i] - pk.lo, pk.r[i], 2640);
+  if (film) s.add_effect(std::make_unique<dem::Lubrication>(eta, kHmin, kHcut));
+  s.set_resort_interval(1);
+  s.set_skin(1e-6);
+  s.set_physical_clock({0.0, 1.0});
+  return s;
+}
+void strain_step(dem::System& s) {
+  s.cell()->rate = Vec3(-20.0, 6.0, 0.0);  // 1/s: ~1e-6 strain per step
+  s.step();
+}
+
+TEST(Lubrication, NearPairListHoldsEveryPairWithinTheCutOff) {
+  dem::System s = sheared_packing(true, 1e-3);
+  long checked = 0, rebuilds0 = -1;
+  for (int k = 0; k < 1500; ++k) {
+    strain_step(s);
+    if (rebuilds0 < 0) rebuilds0 = s.rebuilds();
+    const auto& p = s.particles();
+    const Vec3 L = s.cell()->L;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+    const auto& near = s.near_pairs();
+    for (std::size_t q = 0; q < near.count; ++q) {
+      const std::uint32_t a = p.id[near.i(q)], b = p.id[near.j(q)];
+      listed.insert({std::min(a, b), std::max(a, b)});
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        Vec3 d = p.position(j) - p.position(i);
+        for (int a = 0; a < 3; ++a) d[a] -= L[a] * std::round(d[a] / L[a]);
+        const double ri = p.radius(i), rj = p.radius(j), rs = ri * rj / (ri + rj);
+        if (d.norm() - ri - rj >= kHcut * rs) continue;
+        ++checked;
+        const std::uint32_t a = p.id[i], b = p.id[j];
+        ASSERT_TRUE(listed.count({std::min(a, b), std::max(a, b)}))
+            << "step " << k << ": pair " << a << "-" << b << " within h_c is not in the list";
+      }
+  }
+  std::printf("%ld pair-steps within h_c checked over %ld list builds\n", checked,
+              s.rebuilds() - rebuilds0);
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(s.rebuilds() - rebuilds0, 5);  // the skin made the list rebuild (and re-sort)
+  // The film's channel is a dissipation, its affine part included.
+  EXPECT_LT(s.ledger().effect_work[0].second, 0.0);
+}
+
+TEST(Lubrication, AtZeroViscosityTheTrajectoryIsBitwiseTheBaselines) {
+  // The near-pair list is separate: the contacts' list, builds, steps and sums are unchanged.
+  dem::System a = sheared_packing(false, 0.0), b = sheared_packing(true, 0.0);
+  dem::System c = sheared_packing(true, 1.0);
+  for (int k = 0; k < 500; ++k) strain_step(a), strain_step(b), strain_step(c);
+  double differs = 0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    EXPECT_EQ(a.particles().position(i), b.particles().position(i)) << i;
+    EXPECT_EQ(a.particles().velocity(i), b.particles().velocity(i)) << i;
+    differs += (a.particles().velocity(i) - c.particles().velocity(i)).norm();
+  }
+  EXPECT_GT(differs, 0.0);  // with a film the same run does change
+}
+
+TEST(Lubrication, AnAffineApproachIsDissipated) {
+  // Two spheres at rest across the periodic boundary of a shortening cell: the film pushes them
+  // apart (their kinetic energy grows), yet its channel books a loss: the cell's deformation
+  // does the work, and the ledger balances.
+  const double L = 10 * kR, h = 0.5 * kHcut * kRs;
+  const auto model = linear_model({1e6, 1e6, 0.5});
+  dem::System s(model, model);
+  s.set_periodic_cell(Vec3(L, L, L));
+  s.add_particle(Vec3(0.5 * (2 * kR + h), 0.5 * L, 0.5 * L), kR, kRho);
+  s.add_particle(Vec3(L - 0.5 * (2 * kR + h), 0.5 * L, 0.5 * L), kR, kRho);
+  s.add_effect(std::make_unique<dem::Lubrication>(kEta, kHmin, kHcut));
+  s.set_timestep({1e-8, 0.2});
+  s.set_physical_clock({0.0, 1.0});
+  s.step();
+  s.reset_ledger();
+  for (int k = 0; k < 200; ++k) {
+    s.cell()->rate = Vec3(-1.0, 0, 0);
+    s.step();
+  }
+  const auto l = s.ledger();
+  EXPECT_GT(l.kinetic, l.kinetic0);
+  EXPECT_LT(l.effect_work[0].second, 0.0);
+  EXPECT_LT(std::abs(l.balance_error()), 5e-3 * l.boundary_work_abs);  // the ledger test's bound
+}
+
+TEST(Lubrication, AStepTooLongForTheFilmIsAnError) {
+  const auto model = linear_model({1e6, 1e6, 0.5});
+  dem::System s(model, model);
+  s.add_particle(Vec3(0, 0, 0), kR, kRho);
+  s.add_particle(Vec3(2 * kR + 1e-3 * kRs, 0, 0), kR, kRho);
+  s.add_effect(std::make_unique<dem::Lubrication>(10.0, 1e-5, 0.1));
+  s.set_timestep({1e-6, 0.2});
+  s.set_physical_clock({0.0, 1.0});
+  EXPECT_THROW(s.step(), dem::Error);
 }
 
 TEST(Lubrication, OffInQuasiStaticStages) {

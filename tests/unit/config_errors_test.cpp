@@ -156,6 +156,13 @@ TEST(ConfigErrors, ContactLawKeysAreCheckedAgainstTheLaw) {
   }
   {
     const std::string m = material_with(
+        "local_damping: 0.7",
+        "local_damping: 0.7\neffects: [{effect: lubrication, h_min: 0.05, h_cut: 0.02}]");
+    expect_all(error_of(quick_beside(m)), {m + ":" + std::to_string(line_of(m, "h_min")) + ":",
+                                           "effects[1].effect", "h_min", "below h_cut"});
+  }
+  {
+    const std::string m = material_with(
         "local_damping: 0.7", "local_damping: 0.7\neffects: [{effect: fluid_drag, eta: -1.0}]");
     expect_all(error_of(quick_beside(m)), {m + ":", "eta", "outside [0, 10] Pa s"});
   }

@@ -32,11 +32,14 @@ double Lubrication::normal_force(double h, double vn, double rs) const {
 
 void Lubrication::add_forces(const Particles& p, const EffectContext& ctx,
                              std::vector<Vec3>& force, std::vector<Vec3>&) {
-  if (ctx.clock.quasi_static() || eta_ == 0 || !ctx.pairs) return;
+  affine_power_ = 0;
+  if (ctx.clock.quasi_static() || eta_ == 0) return;
+  if (!ctx.pairs) throw Error("effect 'lubrication': the engine gave it no near-pair list");
   const ContactList& pl = *ctx.pairs;
   const Vec3 L = ctx.cell ? ctx.cell->L : Vec3::Zero();
   const Vec3 rate = ctx.cell ? ctx.cell->rate_prev : Vec3::Zero();
   const double per_rate = 1.0 / ctx.clock.rate;
+  damping_.assign(p.size(), 0.0);
   for (std::size_t k = 0; k < pl.count; ++k) {
     const std::size_t i = pl.i(k), j = pl.j(k);
     const Vec3 l = p.position(j) + pl.image(k).cwiseProduct(L) - p.position(i);
@@ -44,18 +47,26 @@ void Lubrication::add_forces(const Particles& p, const EffectContext& ctx,
     const double rs = ri * rj / (ri + rj), h = dist - ri - rj;
     if (h >= h_cut_ * rs) continue;
     const Vec3 n = l / dist;
-    // The film sees the centres' approach: rotation does not squeeze it.
-    const double vn = (p.velocity(j) - p.velocity(i) + rate.cwiseProduct(l)).dot(n);
+    // The film sees the centres' approach, the cell's affine part included; rotation does not
+    // squeeze it.
+    const double vn_affine = rate.cwiseProduct(l).dot(n);
+    const double vn = (p.velocity(j) - p.velocity(i)).dot(n) + vn_affine;
     const double f = normal_force(h, vn * per_rate, rs);
-    // Explicit stability: the film's damping over the pair's reduced mass.
-    const double mi = p.m[i], mj = p.m[j], c_max = -normal_force(-1.0, 1.0, rs) * per_rate;
-    if (c_max * ctx.dt * (mi + mj) / (mi * mj) > 1.0)
-      throw Error("effect 'lubrication': the film's damping 6 pi eta R*^2 (1/h_min - 1/h_c) / "
-                  "rate = " + std::to_string(c_max) + " N s/m over the pair's reduced mass "
-                  "exceeds 1/dt: raise h_min or run the loading slower in simulated time");
     force[j] += f * n;
     force[i] -= f * n;
+    affine_power_ += f * vn_affine;
+    const double c = -normal_force(h, 1.0, rs) * per_rate;  // N s/m, this pair's film
+    damping_[i] += c;
+    damping_[j] += c;
   }
+  // Explicit stability of the film's damping: Gershgorin's bound on the largest rate of the
+  // coupled velocities, 2 sum_j c_ij / m_i, times dt must stay below 2.
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (damping_[i] * ctx.dt * p.inv_m[i] >= 1.0)
+      throw Error("effect 'lubrication': the film's damping on a sphere, sum 6 pi eta R*^2 "
+                  "(1/h - 1/h_c) / rate = " + std::to_string(damping_[i]) +
+                  " N s/m, exceeds m/dt = " + std::to_string(1.0 / (ctx.dt * p.inv_m[i])) +
+                  " N s/m: raise h_min or run the loading slower in simulated time");
 }
 
 namespace {

@@ -12,14 +12,20 @@
 // R*^2)). h_min stands for the grains' surface roughness, which ends the film (asperities touch
 // at ~1e-3 to 1e-2 R*); in contact (h < h_min) the film force stays at its h_min value. Its
 // ratio to a contact force at a strain rate gamma_dot is ~ (3 pi/8) (eta gamma_dot / p')
-// (d / h_min): ~1e-7 to 1e-5 at the paper's loading (viscous number 1e-11 to 1e-9, d/h_min ~4e3).
+// (d / h_min): ~5e-9 to 5e-6 at the paper's loading (viscous number 1e-11 to 1e-9, h_min 1e-2
+// to 1e-3 R*, d/h_min 4e2 to 4e3). Held at h_min in contact, the film adds a damping in parallel
+// with the contact's own dashpot (a wet impact's lower restitution).
 // Prior eta in [0.8e-3, 1.3e-3] Pa s (water at 10-30 C), h_min in [1e-3, 1e-2] R*.
 // Limits: the leading (squeeze) term only, no shear or rotational lubrication; creeping flow;
-// the DEM sphere's size (a size-scaled specimen of scale s has s^2 ... s^3 of the real film's
-// force per grain); its viscous stress is not part of the contact (Love-Weber) stress the servo
-// controls, and the ledger books its work on the spheres' motion relative to the affine field.
-// The explicit step must resolve the film's relaxation: 6 pi eta R*^2 (1/h_min - 1/h_c) dt /
-// (rate m*) < 1 is checked, else an error names the cure.
+// the DEM sphere's size, but with the gaps in units of R* its ratio to the contact forces at a
+// given strain rate does not depend on the size scale (both grow as d^2); its viscous stress is not part of the contact
+// (Love-Weber) stress the servo controls. The ledger books all its dissipation in its channel:
+// the work on the spheres' motion relative to the affine field, and the affine part as work of
+// the cell's deformation. The explicit step must resolve the films: sum_j c_ij dt / m_i < 1 for
+// every sphere (c_ij = 6 pi eta R*^2 (1/h_e - 1/h_c) / rate) is checked, else an error names the
+// cure.
+#include <vector>
+
 #include "dem/effect.hpp"
 
 namespace liq::dem {
@@ -44,9 +50,12 @@ class Lubrication final : public Effect {
   // The film's force on j (along the unit normal from i to j) at gap h, physical normal
   // velocity vn and reduced radius R*.
   double normal_force(double h, double vn, double reduced_radius) const;
+  double affine_power() const override { return affine_power_; }
 
  private:
   double eta_, h_min_, h_cut_;
+  double affine_power_ = 0;      // W, of the last evaluation
+  std::vector<double> damping_;  // N s/m per sphere, summed over its films (stability check)
 };
 
 }  // namespace liq::dem
