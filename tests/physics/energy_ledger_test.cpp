@@ -71,9 +71,10 @@ void periodic_case(double alpha, const char* what, double mu_r = -1, bool hertz 
   s.set_periodic_cell(pk.size());
   for (std::size_t i = 0; i < pk.r.size(); ++i) s.add_particle(pk.x[i] - pk.lo, pk.r[i], 2640);
   s.set_local_damping(alpha);
-  if (fluid) {  // a viscous fluid (1000 Pa s): its work is a share of the ledger above the tolerance
+  if (fluid) {  // viscous fluids (drag 1000 Pa s, film 1200 Pa s, inside the film's explicit
+                // stability): their work is a share of the ledger above the tolerance
     s.add_effect(std::make_unique<dem::FluidDrag>(1000.0, 0.0));
-    s.add_effect(std::make_unique<dem::Lubrication>(1000.0, 0.03, 1.0));
+    s.add_effect(std::make_unique<dem::Lubrication>(1200.0, 0.1, 1.0));
   }
   s.step();
   s.reset_ledger();  // the ledger starts after preparation

@@ -137,18 +137,25 @@ TEST(Lubrication, InsideTheRoughnessTheFilmHoldsItsValueAtHmin) {
   EXPECT_THROW(dem::Lubrication(kEta, 0.02, 0.01), dem::Error);
 }
 
-TEST(Lubrication, SeesTheAffineApproachAcrossThePeriodicBoundary) {
-  // Two spheres at rest on either side of the cell's x face; the cell shortens along x, so the
-  // pair closes at |rate_x| * l through the image, and the film pushes them apart.
-  const double L = 10 * kR, h = 0.5 * kHcut * kRs, rate_x = -10.0, clock = 2.0;
+// Two spheres at rest on either side of a periodic cell's x face, at gap h through the image.
+dem::System pair_across_boundary(double h, double dt, double clock) {
+  const double L = 10 * kR;
   const auto model = linear_model({1e6, 1e6, 0.5});
   dem::System s(model, model);
   s.set_periodic_cell(Vec3(L, L, L));
   s.add_particle(Vec3(0.5 * (2 * kR + h), 0.5 * L, 0.5 * L), kR, kRho);
   s.add_particle(Vec3(L - 0.5 * (2 * kR + h), 0.5 * L, 0.5 * L), kR, kRho);
   s.add_effect(std::make_unique<dem::Lubrication>(kEta, kHmin, kHcut));
-  s.set_timestep({1e-9, 0.2});
+  s.set_timestep({dt, 0.2});
   s.set_physical_clock({0.0, clock});
+  return s;
+}
+
+TEST(Lubrication, SeesTheAffineApproachAcrossThePeriodicBoundary) {
+  // The cell shortens along x, so the pair closes at |rate_x| * l through the image, and the
+  // film pushes them apart.
+  const double h = 0.5 * kHcut * kRs, rate_x = -10.0, clock = 2.0;
+  dem::System s = pair_across_boundary(h, 1e-9, clock);
   s.cell()->rate = Vec3(rate_x, 0, 0);
   s.step();  // the cell moves; the next forces see its rate
   s.cell()->rate = Vec3(rate_x, 0, 0);
@@ -239,15 +246,7 @@ TEST(Lubrication, AnAffineApproachIsDissipated) {
   // Two spheres at rest across the periodic boundary of a shortening cell: the film pushes them
   // apart (their kinetic energy grows), yet its channel books a loss: the cell's deformation
   // does the work, and the ledger balances.
-  const double L = 10 * kR, h = 0.5 * kHcut * kRs;
-  const auto model = linear_model({1e6, 1e6, 0.5});
-  dem::System s(model, model);
-  s.set_periodic_cell(Vec3(L, L, L));
-  s.add_particle(Vec3(0.5 * (2 * kR + h), 0.5 * L, 0.5 * L), kR, kRho);
-  s.add_particle(Vec3(L - 0.5 * (2 * kR + h), 0.5 * L, 0.5 * L), kR, kRho);
-  s.add_effect(std::make_unique<dem::Lubrication>(kEta, kHmin, kHcut));
-  s.set_timestep({1e-8, 0.2});
-  s.set_physical_clock({0.0, 1.0});
+  dem::System s = pair_across_boundary(0.5 * kHcut * kRs, 1e-8, 1.0);
   s.step();
   s.reset_ledger();
   for (int k = 0; k < 200; ++k) {
