@@ -16,8 +16,12 @@ int main(int argc, char** argv) {
   liq::cli::add_list_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return app.exit(e);  // a command's own documented exit code (3, 4, ...)
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Help and version exit 0; every other parse error (a missing file, an unknown option, a
+    // value out of range) is bad input: the documented 2, not CLI11's own codes (105, 106...).
+    return app.exit(e) == 0 ? 0 : 2;
   }
   return 0;
 }
