@@ -1,8 +1,10 @@
 #include "ensemble/replica_store.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/sealed_file.hpp"
 #include "lab/replica_file.hpp"
 
 namespace liq::ensemble {
@@ -34,8 +36,40 @@ long ReplicaStore::remove_partials() const {
   return n;
 }
 
+std::string ReplicaStore::problem(const std::string& id) const {
+  const std::string seal = io::seal_problem(path(id), id);
+  if (!seal.empty() && seal != "unsealed") return seal;
+  try {
+    lab::read_replica_file(path(id));
+  } catch (const std::exception& e) {
+    return std::string("unreadable (") + e.what() + ")";
+  }
+  return "";
+}
+
+std::string ReplicaStore::quarantine(const std::string& id) const {
+  const std::string moved = path(id) + ".corrupt";
+  fs::rename(path(id), moved);
+  return moved;
+}
+
+std::set<std::string> ReplicaStore::verified() const {
+  std::set<std::string> kept;
+  for (const std::string& id : finished()) {
+    const std::string why = problem(id);
+    if (why.empty()) {
+      kept.insert(id);
+      continue;
+    }
+    const std::string moved = quarantine(id);
+    std::fprintf(stderr, "liq: %s: %s; moved aside to %s, the replica runs again\n",
+                 path(id).c_str(), why.c_str(), moved.c_str());
+  }
+  return kept;
+}
+
 void ReplicaStore::put(const std::string& id, const io::ReplicaSpec& spec, const lab::ReplicaResult& r) const {
-  lab::write_replica_file(path(id), spec, r);  // durable: io::commit_file
+  lab::write_replica_file(path(id), spec, r, id);  // durable (io::commit_file) and sealed
 }
 
 lab::ReplicaResult ReplicaStore::get(const std::string& id) const { return lab::read_replica_file(path(id)); }

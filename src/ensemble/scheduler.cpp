@@ -59,7 +59,7 @@ class Scheduler {
  public:
   Scheduler(const StudyPlan& plan, const ReplicaStore& store) : plan_(plan), store_(store) {
     store_.remove_partials();
-    for (const std::string& id : store_.finished()) reused_.insert(id);
+    for (const std::string& id : store_.verified()) reused_.insert(id);  // a failed file runs again
     decided_.assign(plan.conditions.size(), !plan.study.precision.enabled);
     count_.assign(plan.conditions.size(), plan.first_stage);
     for (const std::string& id : reused_) note_finished(id, true);

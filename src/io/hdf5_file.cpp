@@ -98,9 +98,13 @@ H5Handle::~H5Handle() {
   if (id_ >= 0 && close_) close_(id_);
 }
 
-H5File H5File::create(const std::string& path) {
+H5File H5File::create(const std::string& path, std::size_t user_block) {
   quiet();
-  return H5File(H5Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path), path);
+  H5Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "file creation property list");
+  if (user_block > 0 && H5Pset_userblock(fcpl.id(), hsize_t(user_block)) < 0)
+    throw H5Error(path + ": invalid user block of " + std::to_string(user_block) + " bytes");
+  return H5File(H5Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT), H5Fclose, path),
+                path);
 }
 
 H5File H5File::open_read(const std::string& path) {

@@ -81,7 +81,8 @@ class H5Group {
 
 class H5File {
  public:
-  static H5File create(const std::string& path);  // truncates
+  // Truncates; `user_block` bytes (0, or a power of two >= 512) are reserved at the start.
+  static H5File create(const std::string& path, std::size_t user_block = 0);
   static H5File open_read(const std::string& path);
   H5Group root() const;
   const std::string& path() const { return path_; }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "io/durable_file.hpp"
+#include "io/sealed_file.hpp"
 #include "io/hdf5_file.hpp"
 #include "liq/version.hpp"
 
@@ -79,10 +80,11 @@ const std::vector<ResultField>& result_fields() {
   return f;
 }
 
-void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, const ReplicaResult& res) {
+void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, const ReplicaResult& res,
+                        const std::string& seal_id) {
   const std::string tmp = path + ".partial";
   {
-    const io::H5File file = io::H5File::create(tmp);
+    const io::H5File file = io::H5File::create(tmp, seal_id.empty() ? 0 : io::kSealBytes);
     const io::H5Group root = file.root();
     root.attr("liq_version", std::string(kVersion));
     root.attr("config_file", spec.file);
@@ -124,6 +126,7 @@ void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, co
     write_records(root.create_group("extrema"), res.extrema);
     file.flush();
   }
+  if (!seal_id.empty()) io::seal_file(tmp, seal_id);  // closed: every byte is final
   io::commit_file(tmp, path);
 }
 

@@ -13,7 +13,10 @@
 
 namespace liq::lab {
 
-void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, const ReplicaResult& result);
+// With a `seal_id` (a store's replica id) the file is sealed (io/sealed_file.hpp): its id,
+// length and checksum over every byte, checked before a store reuses it.
+void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, const ReplicaResult& result,
+                        const std::string& seal_id = "");
 // Reads back the result attributes, the stage checks and both record tables.
 ReplicaResult read_replica_file(const std::string& path);
 

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -378,6 +379,45 @@ TEST(Ensemble, KilledAndResumedGivesTheSameSummaryAndRerunsNothingFinished) {
                              std::to_string(4 - before_final.size()) + " computed now";
   EXPECT_NE(log.find(expect), std::string::npos) << "expected '" << expect << "' in\n" << log;
   expect_same(outcome(ref), outcome(out), "resumed vs uninterrupted");
+}
+
+TEST(Ensemble, DamagedStoreFilesAreMovedAsideAndRunAgain) {
+  // A finished store with one file cut short and one with a byte flipped in its middle (a disk
+  // fault, a copy cut short): --resume checks every seal, moves the two aside as .corrupt,
+  // names them and why, reruns exactly them, and the summary is the uninterrupted one.
+  const std::string ref = reference(2);
+  const std::string study = write_study("common", kStudyBody);
+  const std::string out = out_path("damaged");
+  const fs::path ref_store = fs::path(ref).replace_extension().string() + ".replicas";
+  const fs::path store = fs::path(out).replace_extension().string() + ".replicas";
+  fs::remove_all(store);
+  fs::copy(ref_store, store);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(store))
+    if (e.path().extension() == ".h5") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 4u);
+  fs::resize_file(files[0], fs::file_size(files[0]) / 2);
+  {
+    std::fstream f(files[1], std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(std::streamoff(fs::file_size(files[1]) / 2));
+    char c = 0;
+    f.seekg(f.tellp());
+    f.get(c);
+    f.seekp(std::streamoff(fs::file_size(files[1]) / 2));
+    f.put(char(c ^ 0x10));
+  }
+  ASSERT_EQ(run(mpirun(2, study, out, "--resume"), out + ".log"), 0) << read_file(out + ".log");
+  const std::string log = read_file(out + ".log");
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_TRUE(fs::exists(files[k].string() + ".corrupt")) << files[k];
+    EXPECT_TRUE(fs::exists(files[k])) << files[k] << " was not run again";
+    EXPECT_NE(log.find(files[k].string() + ":"), std::string::npos) << "not named:\n" << log;
+  }
+  EXPECT_NE(log.find("cut short"), std::string::npos) << log;
+  EXPECT_NE(log.find("does not match its checksum"), std::string::npos) << log;
+  EXPECT_NE(log.find("2 reused, 2 computed now"), std::string::npos) << log;
+  expect_same(outcome(ref), outcome(out), "repaired vs uninterrupted");
 }
 
 }  // namespace
