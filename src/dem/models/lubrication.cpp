@@ -23,11 +23,15 @@ double Lubrication::pair_reach(const Particles& p) const {
   return h_cut_ * 0.5 * rmax;  // R* <= r_max / 2
 }
 
-double Lubrication::normal_force(double h, double vn, double rs) const {
+double Lubrication::coefficient(double h, double rs) const {
   const double hc = h_cut_ * rs;
   if (h >= hc) return 0;
   const double he = std::max(h, h_min_ * rs);
-  return -6.0 * std::numbers::pi * eta_ * rs * rs * vn * (1.0 / he - 1.0 / hc);
+  return 6.0 * std::numbers::pi * eta_ * rs * rs * (1.0 / he - 1.0 / hc);
+}
+
+double Lubrication::normal_force(double h, double vn, double rs) const {
+  return -coefficient(h, rs) * vn;
 }
 
 void Lubrication::add_forces(const Particles& p, const EffectContext& ctx,
@@ -51,11 +55,11 @@ void Lubrication::add_forces(const Particles& p, const EffectContext& ctx,
     // squeeze it.
     const double vn_affine = rate.cwiseProduct(l).dot(n);
     const double vn = (p.velocity(j) - p.velocity(i)).dot(n) + vn_affine;
-    const double f = normal_force(h, vn * per_rate, rs);
+    const double c = coefficient(h, rs) * per_rate;  // N s/m against the simulated velocity
+    const double f = -c * vn;
     force[j] += f * n;
     force[i] -= f * n;
     affine_power_ += f * vn_affine;
-    const double c = -normal_force(h, 1.0, rs) * per_rate;  // N s/m, this pair's film
     damping_[i] += c;
     damping_[j] += c;
   }

@@ -47,8 +47,9 @@ class Lubrication final : public Effect {
   double pair_reach(const Particles& p) const override;
   void add_forces(const Particles& p, const EffectContext& ctx, std::vector<Vec3>& force,
                   std::vector<Vec3>&) override;
-  // The film's force on j (along the unit normal from i to j) at gap h, physical normal
-  // velocity vn and reduced radius R*.
+  // The film's damping coefficient, N s/m against the physical normal velocity, at gap h and
+  // reduced radius R*; and its force on j (along the unit normal from i to j) at velocity vn.
+  double coefficient(double h, double reduced_radius) const;
   double normal_force(double h, double vn, double reduced_radius) const;
   double affine_power() const override { return affine_power_; }
 
