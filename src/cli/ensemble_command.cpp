@@ -1,9 +1,12 @@
-// `mpirun -np K liq ensemble STUDY.yaml -o study.h5 [--resume]`: a whole study (issue 4).
+// `mpirun -np K liq ensemble STUDY.yaml -o study.h5 [--resume]`: a whole study (issue 4), with
+// checkpoints, a wall-time limit and SIGTERM/SIGUSR1 stopping it cleanly (issue 13).
 // Every rank reads the study and builds the same plan; rank 0 schedules, every rank computes;
 // rank 0 assembles the study file from the replica store and prints its summary table.
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "cli/commands.hpp"
@@ -14,6 +17,7 @@
 #include "ensemble/study_file.hpp"
 #include "ensemble/summary.hpp"
 #include "io/study_spec.hpp"
+#include "lab/stop_request.hpp"
 
 namespace liq::cli {
 namespace {
@@ -21,7 +25,9 @@ namespace {
 struct EnsembleOptions {
   std::string study;
   std::string output = "study.h5";
-  bool resume = false, quiet = false, dry_run = false;
+  bool resume = false, quiet = false, dry_run = false, retry_failed = false;
+  double checkpoint_every = 0;
+  double wall_time = 0;  // s; 0 = none
 };
 
 // What a study would run, before anyone spends a cluster allocation on it.
@@ -68,7 +74,18 @@ int run(const EnsembleOptions& o, int rank, int size) {
   MPI_Bcast(&refuse, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   if (refuse) return 2;
   const ensemble::ReplicaStore store(dir);
-  const ensemble::EnsembleReport report = ensemble::run_ensemble(plan, store, MPI_COMM_WORLD, o.quiet);
+  const ensemble::EnsembleReport report = ensemble::run_ensemble(
+      plan, store, MPI_COMM_WORLD, {o.quiet, o.checkpoint_every, o.retry_failed});
+  long stopped = report.stopped_by.empty() ? 0 : 1;
+  MPI_Bcast(&stopped, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  if (stopped) {
+    if (rank == 0)
+      std::fprintf(stderr,
+                   "liq ensemble: stopped by %s: %ld replicas finished now, %ld checkpointed in %s; the study "
+                   "is not finished; to continue, run the same command with --resume\n",
+                   report.stopped_by.c_str(), report.computed, report.interrupted, dir.c_str());
+    return 6;
+  }
   if (rank != 0) return 0;
   try {
     const auto in_use = ensemble::replicas_in_use(plan, store);
@@ -113,9 +130,24 @@ void add_ensemble_command(CLI::App& app) {
   cmd->add_flag("--resume", o->resume, "keep the finished replicas in the store and run the rest");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress lines");
   cmd->add_flag("--dry-run", o->dry_run, "print the conditions and replica count, run nothing");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every,
+                  "cycles between each replica's checkpoints (0: only on SIGTERM, SIGUSR1 or the wall time)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--wall-time", o->wall_time,
+                  "stop cleanly after this long (s, or with a unit: 90m, 2h): running replicas "
+                  "checkpoint, exit code 6, continue with --resume")
+      ->transform(CLI::AsNumberWithUnit(std::map<std::string, double>{{"s", 1}, {"m", 60}, {"h", 3600}},
+                                        CLI::AsNumberWithUnit::CASE_SENSITIVE))
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--retry-failed", o->retry_failed, "with --resume: run the stored replicas that failed again");
   cmd->callback([o] {
     int provided = 0;
+    const auto started = std::chrono::steady_clock::now();
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    lab::install_stop_handlers();  // after MPI's own
+    if (o->wall_time > 0)
+      lab::set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(o->wall_time)));
     int rank = 0, size = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &size);

@@ -1,5 +1,8 @@
-// `liq run CONFIG -o replica.h5 [--set key.path=value ...]`: one virtual triaxial test end to
-// end (issue 3). Information and progress go to stderr; the last stdout line is the result.
+// `liq run CONFIG -o replica.h5 [--set key.path=value ...] [--checkpoint-every K] [--resume]`:
+// one virtual triaxial test end to end (issue 3). Information and progress go to stderr; the
+// last stdout line is the result. In the cyclic stage a checkpoint (<output>.checkpoint) is
+// written every K cycles and on SIGTERM or SIGUSR1, which then end the run with exit code 6;
+// --resume continues from it (issue 13).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +14,7 @@
 #include "io/replica_spec.hpp"
 #include "lab/replica.hpp"
 #include "lab/replica_file.hpp"
+#include "lab/stop_request.hpp"
 
 namespace liq::cli {
 namespace {
@@ -20,6 +24,8 @@ struct RunOptions {
   std::string output = "replica.h5";
   std::vector<std::string> overrides;
   bool quiet = false;
+  double checkpoint_every = 0;
+  bool resume = false;
 };
 
 // Progress on stderr: one line rewritten in place on a terminal, a line every ~10 s otherwise.
@@ -69,8 +75,14 @@ int run(const RunOptions& o) {
     return 2;
   }
   StderrProgress progress(o.quiet);
-  const lab::ReplicaResult r = lab::run_replica(spec, progress);
+  lab::install_stop_handlers();
+  const lab::CheckpointSettings checkpoints{o.output + ".checkpoint", o.checkpoint_every, o.resume};
+  const lab::ReplicaResult r = lab::run_replica(spec, progress, checkpoints);
   progress.end_line();
+  if (r.status == "interrupted") {
+    std::fprintf(stderr, "liq run: %s; to continue, run the same command with --resume\n", r.reason.c_str());
+    return 6;
+  }
   try {
     lab::write_replica_file(o.output, spec, r);
   } catch (const std::exception& e) {
@@ -78,6 +90,7 @@ int run(const RunOptions& o) {
     return 4;
   }
   std::fprintf(stderr, "wrote %s (%.1f s, %ld particles)\n", o.output.c_str(), r.wall_seconds, r.particles);
+  std::remove(checkpoints.path.c_str());  // the result is whole: its checkpoint is of no more use
   if (r.status != "ok") {
     std::printf("status=failed reason=\"%s\"\n", r.reason.c_str());
     return 3;
@@ -105,6 +118,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "replica HDF5 file to write");
   cmd->add_option("--set", o->overrides, "override a config key: key.path=value (repeatable)");
   cmd->add_flag("-q,--quiet", o->quiet, "no information or progress lines");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every,
+                  "cycles between checkpoints of the cyclic stage, to <output>.checkpoint (0: only on "
+                  "SIGTERM or SIGUSR1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--resume", o->resume, "continue from <output>.checkpoint if it holds this replica's checkpoint");
   cmd->callback([o] {
     const int rc = run(*o);
     if (rc) throw CLI::RuntimeError(rc);

@@ -13,6 +13,7 @@
 #include "dem/particles.hpp"
 #include "dem/periodic_cell.hpp"
 #include "dem/physical_clock.hpp"
+#include "dem/state_archive.hpp"
 
 namespace liq::dem {
 
@@ -40,6 +41,9 @@ class Effect {
   // Adds this effect's force and torque on every particle (buffers are zeroed and sized).
   virtual void add_forces(const Particles& p, const EffectContext& ctx, std::vector<Vec3>& force,
                           std::vector<Vec3>& torque) = 0;
+  // Saves or restores whatever the effect carries from one step to the next (a checkpoint;
+  // state_archive.hpp). The effects so far keep none: their buffers are refilled every step.
+  virtual void checkpoint(StateArchive&) {}
 };
 
 struct EffectEntry {

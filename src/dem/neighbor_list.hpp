@@ -75,6 +75,8 @@ class NeighborSearch {
              bool resort, PairList& pairs, std::vector<WallContacts>& wall_contacts);
 
   double cutoff() const { return cutoff_; }  // 2*r_max + skin at the last build, m
+  // The cut-off is the only state between builds (the rest is a build's scratch).
+  void set_cutoff(double c) { cutoff_ = c; }
 
  private:
   struct Saved {

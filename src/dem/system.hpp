@@ -18,6 +18,7 @@
 #include "dem/particles.hpp"
 #include "dem/periodic_cell.hpp"
 #include "dem/physical_clock.hpp"
+#include "dem/state_archive.hpp"
 #include "dem/walls.hpp"
 
 namespace liq::dem {
@@ -62,6 +63,12 @@ class System {
     advance();
   }
   void run(long steps);
+  // Saves or restores (by the archive's mode) everything a step carries to the next: particles
+  // in their sorted order, both pair lists with their contact history, walls, cell, clocks,
+  // step counters, the list's displacement accumulators and the ledger (system_state.cpp).
+  // Between steps only (after advance()). A system restored was built with the same models,
+  // effects, number of walls and periodic cell or none; it then steps as the saved one would.
+  void checkpoint(StateArchive& a);
 
   // ---- reading
   const Particles& particles() const { return particles_; }

@@ -20,6 +20,8 @@ ReplicaStore::ReplicaStore(std::string dir) : dir_(std::move(dir)) { fs::create_
 
 std::string ReplicaStore::path(const std::string& id) const { return (fs::path(dir_) / (id + ".h5")).string(); }
 
+std::string ReplicaStore::checkpoint_path(const std::string& id) const { return path(id) + ".checkpoint"; }
+
 bool ReplicaStore::has(const std::string& id) const { return fs::exists(path(id)); }
 
 std::set<std::string> ReplicaStore::finished() const {

@@ -18,6 +18,7 @@ class ReplicaStore {
   explicit ReplicaStore(std::string dir);
   const std::string& dir() const { return dir_; }
   std::string path(const std::string& id) const;
+  std::string checkpoint_path(const std::string& id) const;  // <id>.h5.checkpoint
   bool has(const std::string& id) const;
   std::set<std::string> finished() const;  // ids with a complete file
   long remove_partials() const;            // leftovers of an interrupted write

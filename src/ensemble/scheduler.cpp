@@ -12,6 +12,7 @@
 
 #include "ensemble/precision.hpp"
 #include "io/replica_spec.hpp"
+#include "lab/stop_request.hpp"
 
 namespace liq::ensemble {
 namespace {
@@ -28,25 +29,32 @@ void sleep_wait(MPI_Request& rq) {
   }
 }
 
-// Runs one replica and stores it; false if its file could not be written.
-bool execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTask& t) {
+// How a replica's run ended, as a worker reports it to rank 0.
+enum Ended : long { kNotStored = 0, kStored = 1, kInterrupted = 2 };
+
+// Runs one replica (from its checkpoint, if it has one) and stores it.
+Ended execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTask& t, double checkpoint_every) {
   io::ReplicaSpec spec;
   lab::ReplicaResult r;
   lab::Progress quiet;
+  const lab::CheckpointSettings checkpoints{store.checkpoint_path(t.id), checkpoint_every, true};
   try {
     spec = io::read_replica_spec(plan.study.base, t.overrides);
-    r = lab::run_replica(spec, quiet);
+    r = lab::run_replica(spec, quiet, checkpoints);
   } catch (const std::exception& e) {  // the plan resolved it once; the files may have changed
     r.status = "failed";
     r.stage = "configuration";
     r.reason = e.what();
   }
+  if (r.status == "interrupted") return kInterrupted;
   try {
     store.put(t.id, spec, r);
-    return true;
+    std::remove(checkpoints.path.c_str());  // the result is whole
+    return kStored;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "liq ensemble: replica %s: cannot store its result: %s\n", t.id.c_str(), e.what());
-    return false;
+    std::fprintf(stderr, "liq ensemble: replica %s: cannot store its result in %s: %s\n", t.id.c_str(),
+                 store.path(t.id).c_str(), e.what());
+    return kNotStored;
   }
 }
 
@@ -57,9 +65,12 @@ struct Outcome {
 
 class Scheduler {
  public:
-  Scheduler(const StudyPlan& plan, const ReplicaStore& store) : plan_(plan), store_(store) {
+  Scheduler(const StudyPlan& plan, const ReplicaStore& store, bool retry_failed) : plan_(plan), store_(store) {
     store_.remove_partials();
-    for (const std::string& id : store_.verified()) reused_.insert(id);  // a failed file runs again
+    for (const std::string& id : store_.verified()) reused_.insert(id);  // a damaged file runs again
+    if (retry_failed)
+      for (auto it = reused_.begin(); it != reused_.end();)
+        it = store_.get(*it).status == "ok" ? std::next(it) : reused_.erase(it);
     decided_.assign(plan.conditions.size(), !plan.study.precision.enabled);
     count_.assign(plan.conditions.size(), plan.first_stage);
     for (const std::string& id : reused_) note_finished(id, true);
@@ -81,11 +92,15 @@ class Scheduler {
     return best;
   }
   void start(long task) { running_.insert(plan_.tasks[task].id); }
-  void finish(long task, bool stored) {
+  void finish(long task, Ended ended) {
     const std::string& id = plan_.tasks[task].id;
     running_.erase(id);
+    if (ended == kInterrupted) {  // checkpointed; a resumed study continues it
+      ++interrupted_;
+      return;
+    }
     ++computed_;
-    note_finished(id, stored);
+    note_finished(id, ended == kStored);
     try_decide(plan_.tasks[task].condition);
   }
   bool all_done() const {
@@ -115,6 +130,7 @@ class Scheduler {
       if (it != outcome_.end() && !it->second.ok) ++r.failed;
     }
     r.computed = computed_;
+    r.interrupted = interrupted_;
     return r;
   }
   // Seconds of work left, spread over `slots` ranks (a rough figure for the progress line).
@@ -186,15 +202,15 @@ class Scheduler {
   std::map<long, std::vector<double>> measured_;
   std::vector<bool> decided_;
   std::vector<long> count_;
-  long computed_ = 0;
+  long computed_ = 0, interrupted_ = 0;
   double seconds_done_ = 0, prior_done_ = 0;
 };
 
 // Rank 0's own replicas run on this thread; the main thread hands them over through here.
 class LocalWorker {
  public:
-  LocalWorker(const StudyPlan& plan, const ReplicaStore& store)
-      : thread_([this, &plan, &store] {
+  LocalWorker(const StudyPlan& plan, const ReplicaStore& store, double checkpoint_every)
+      : thread_([this, &plan, &store, checkpoint_every] {
           for (;;) {
             long task;
             {
@@ -203,11 +219,11 @@ class LocalWorker {
               if (stop_) return;
               task = assigned_;
             }
-            const bool stored = execute(plan, store, plan.tasks[task]);
+            const Ended ended = execute(plan, store, plan.tasks[task], checkpoint_every);
             std::lock_guard lock(m_);
             assigned_ = -1;
             finished_ = task;
-            stored_ = stored;
+            ended_ = ended;
           }
         }) {}
   ~LocalWorker() {
@@ -230,11 +246,11 @@ class LocalWorker {
     cv_.notify_all();
   }
   // The task it finished since the last call, or -1.
-  long take_finished(bool& stored) {
+  long take_finished(Ended& ended) {
     std::lock_guard lock(m_);
     const long t = finished_;
     finished_ = -1;
-    stored = stored_;
+    ended = ended_;
     return t;
   }
 
@@ -242,14 +258,17 @@ class LocalWorker {
   std::mutex m_;
   std::condition_variable cv_;
   long assigned_ = -1, finished_ = -1;
-  bool stored_ = true, stop_ = false;
+  Ended ended_ = kStored;
+  bool stop_ = false;
   std::thread thread_;
 };
 
-EnsembleReport schedule(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, int size, bool quiet) {
+EnsembleReport schedule(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, int size,
+                        const EnsembleSettings& settings) {
+  const bool quiet = settings.quiet;
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  Scheduler s(plan, store);
+  Scheduler s(plan, store, settings.retry_failed);
   {
     const EnsembleReport r = s.report();
     if (!quiet)
@@ -257,7 +276,7 @@ EnsembleReport schedule(const StudyPlan& plan, const ReplicaStore& store, MPI_Co
                    plan.conditions.size(), r.needed, r.distinct, r.reused, size);
   }
   std::vector<int> idle;  // worker ranks waiting for a task
-  LocalWorker local(plan, store);
+  LocalWorker local(plan, store, settings.checkpoint_every);
   double last_print = -1e9;
   for (;;) {
     bool progressed = false;
@@ -267,23 +286,25 @@ EnsembleReport schedule(const StudyPlan& plan, const ReplicaStore& store, MPI_Co
       if (!flag) break;
       long msg[2];
       MPI_Recv(msg, 2, MPI_LONG, st.MPI_SOURCE, kTagRequest, comm, MPI_STATUS_IGNORE);
-      if (msg[0] >= 0) s.finish(msg[0], msg[1] != 0);
+      if (msg[0] >= 0) s.finish(msg[0], Ended(msg[1]));
       idle.push_back(st.MPI_SOURCE);
       progressed = true;
     }
-    bool stored;
-    if (const long t = local.take_finished(stored); t >= 0) {
-      s.finish(t, stored);
+    Ended ended;
+    if (const long t = local.take_finished(ended); t >= 0) {
+      s.finish(t, ended);
       progressed = true;
     }
-    while (!idle.empty()) {
+    const bool stopping = lab::stop_requested();  // no replica starts; running ones checkpoint
+    if (stopping && s.running() == 0 && int(idle.size()) == size - 1 && local.idle()) break;
+    while (!stopping && !idle.empty()) {
       const long t = s.next();
       if (t < 0) break;
       s.start(t);
       MPI_Send(&t, 1, MPI_LONG, idle.back(), kTagTask, comm);
       idle.pop_back();
     }
-    if (local.idle())
+    if (!stopping && local.idle())
       if (const long t = s.next(); t >= 0) {
         s.start(t);
         local.assign(t);
@@ -303,10 +324,11 @@ EnsembleReport schedule(const StudyPlan& plan, const ReplicaStore& store, MPI_Co
   for (int rank : idle) MPI_Send(&stop, 1, MPI_LONG, rank, kTagTask, comm);
   EnsembleReport r = s.report();
   r.wall_seconds = elapsed();
+  if (!s.all_done()) r.stopped_by = lab::stop_cause();
   return r;
 }
 
-void work(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm) {
+void work(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, double checkpoint_every) {
   long msg[2] = {-1, 0};
   for (;;) {
     MPI_Send(msg, 2, MPI_LONG, 0, kTagRequest, comm);
@@ -316,21 +338,22 @@ void work(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm) {
     sleep_wait(rq);
     if (task < 0) return;
     msg[0] = task;
-    msg[1] = execute(plan, store, plan.tasks[task]) ? 1 : 0;
+    msg[1] = execute(plan, store, plan.tasks[task], checkpoint_every);
   }
 }
 
 }  // namespace
 
-EnsembleReport run_ensemble(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, bool quiet) {
+EnsembleReport run_ensemble(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm,
+                            const EnsembleSettings& settings) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   EnsembleReport r;
   if (rank == 0)
-    r = schedule(plan, store, comm, size, quiet);
+    r = schedule(plan, store, comm, size, settings);
   else
-    work(plan, store, comm);
+    work(plan, store, comm, settings.checkpoint_every);
   sleeping_barrier(comm);
   return r;
 }

@@ -20,11 +20,24 @@ struct EnsembleReport {
   long reused = 0;    // already in the store when this run started
   long computed = 0;  // run by this invocation
   long failed = 0;    // status failed (among the distinct)
+  long interrupted = 0;  // stopped on request (a signal, the wall time), checkpointed, not stored
+  std::string stopped_by;  // what stopped the study before it finished ("" if it finished)
   double wall_seconds = 0;
 };
 
-// Collective over comm; the report is meaningful on rank 0.
-EnsembleReport run_ensemble(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, bool quiet);
+struct EnsembleSettings {
+  bool quiet = false;
+  // Cycles between each replica's checkpoints (<store>/<id>.h5.checkpoint; 0: only on a stop
+  // request). A resumed study continues every replica from its checkpoint.
+  double checkpoint_every = 0;
+  bool retry_failed = false;  // stored replicas with status failed run again
+};
+
+// Collective over comm; the report is meaningful on rank 0. On a stop request (SIGTERM,
+// SIGUSR1, the wall time: lab/stop_request.hpp) no replica starts; running ones checkpoint and
+// stop; the report says so (stopped_by) and the study is not finished.
+EnsembleReport run_ensemble(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm,
+                            const EnsembleSettings& settings);
 
 // A barrier that sleeps between tests (Open MPI's own barrier busy-polls a core): the other
 // ranks wait this way while rank 0 assembles the study file.

@@ -223,6 +223,18 @@ std::vector<double> H5Group::read_doubles(const std::string& name) const {
   return read_vector<double>(id(), path_, name, H5T_NATIVE_DOUBLE);
 }
 
+void H5Group::write_bytes(const std::string& name, const std::vector<char>& bytes) const {
+  H5Handle space = vector_space(bytes.size());
+  H5Handle d(H5Dcreate2(id(), name.c_str(), H5T_NATIVE_UCHAR, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose, path_ + "/" + name);
+  if (!bytes.empty())
+    check(H5Dwrite(d.id(), H5T_NATIVE_UCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), path_ + "/" + name);
+}
+
+std::vector<char> H5Group::read_bytes(const std::string& name) const {
+  return read_vector<char>(id(), path_, name, H5T_NATIVE_UCHAR);
+}
+
 std::vector<long> H5Group::read_longs(const std::string& name) const {
   return read_vector<long>(id(), path_, name, H5T_NATIVE_LONG);
 }

@@ -56,6 +56,9 @@ class H5Group {
                     const std::vector<double>& values, const std::string& unit) const;
   // Copies `name` of `source` (a group or dataset, everything below it) to `new_name` here.
   void copy_from(const H5Group& source, const std::string& name, const std::string& new_name) const;
+  // Raw bytes, stored as they are (no filter: a checkpoint's state, written often).
+  void write_bytes(const std::string& name, const std::vector<char>& bytes) const;
+  std::vector<char> read_bytes(const std::string& name) const;
   std::vector<double> read_doubles(const std::string& name) const;
   std::vector<long> read_longs(const std::string& name) const;
   std::string read_text(const std::string& name) const;

@@ -63,4 +63,20 @@ double LiquefactionCriteria::primary_cycle() const {
   return ru.met() ? ru.cycle : double_amplitude.cycle;
 }
 
+void LiquefactionCriteria::checkpoint(dem::StateArchive& a) {
+  const dem::StateArchive::Scope scope(a, "criteria");
+  for (auto [name, c] : {std::pair{"ru", &ru}, {"double_amplitude", &double_amplitude},
+                         {"single_amplitude", &single_amplitude}, {"peak_strain", &peak_strain}})
+    a.value(name, c->cycle);
+  for (auto [name, x] : {std::pair{"ru_peak", &ru_peak}, {"eps_peak", &eps_peak}, {"da_peak", &da_peak},
+                         {"sa_peak", &sa_peak}, {"first_reversal", &first_reversal_}, {"mean", &mean_},
+                         {"cycle_prev", &cycle_prev_}, {"ru_prev", &ru_prev_}, {"da_prev", &da_prev_},
+                         {"sa_prev", &sa_prev_}, {"peak_prev", &peak_prev_}})
+    a.value(name, *x);
+  a.value("reversals", reversals_);
+  a.value("previous_half", previous_half_);
+  a.value("current_half", current_half_);
+  a.value("started", started_);
+}
+
 }  // namespace liq::lab

@@ -20,6 +20,7 @@
 // Met before the first load reversal: flow on first loading, not a cyclic count.
 #include <string>
 
+#include "dem/state_archive.hpp"
 #include "io/replica_spec.hpp"
 
 namespace liq::lab {
@@ -39,6 +40,7 @@ class LiquefactionCriteria {
   double primary_cycle() const;
   const std::string& primary() const { return primary_; }
   // The primary criterion was met before the load first reversed.
+  void checkpoint(dem::StateArchive& a);
   bool flow_first_load() const { return primary_met() && !(first_reversal_ >= 0 && first_reversal_ <= primary_cycle()); }
 
   CriterionState ru, double_amplitude, single_amplitude, peak_strain;

@@ -13,14 +13,27 @@
 #include <numbers>
 #include <sstream>
 
+#include "lab/checkpoint.hpp"
 #include "lab/criteria.hpp"
 #include "lab/snapshots.hpp"
 #include "lab/stages.hpp"
+#include "lab/stop_request.hpp"
 #include "lab/waveform.hpp"
 
 namespace liq::lab {
 
-void run_cyclic(LabContext& c, const TimeScale& ts) {
+namespace {
+// The loop's own variables: with the objects it drives, the state a checkpoint carries.
+struct LoopState {
+  double phase = 0, sim_time = 0, next_record = 0, i_smooth = 0, clock = 1;
+  double q_prev = 0, slope_prev = 0;
+  long step = 0;
+  double v0 = 0, h0 = 0;        // the specimen's volume and height at the start of cycling
+  double seconds_before = 0;    // wall time of the loading up to the checkpoint resumed from
+};
+}  // namespace
+
+void run_cyclic(LabContext& c, const TimeScale& ts, Checkpoints& checkpoints, dem::StateArchive* resumed) {
   auto& sys = c.cell.system();
   auto& res = c.result;
   const auto& L = c.spec.loading;
@@ -29,27 +42,47 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
   LiquefactionCriteria crit(c.spec.criteria, reverses);
   res.primary = crit.primary();
   const double sigma_d = 0.5 * (wave.q_max() - wave.q_min());
-  const double v0 = c.cell.volume(), h0 = c.cell.height();
+  LoopState S;
+  S.v0 = c.cell.volume(), S.h0 = c.cell.height();
+  S.q_prev = wave.q(0);
+  if (resumed) resumed->value("loop", S);  // first: the stage's objects start from its v0
   const double s3c = res.sigma3c;
   const double two_pi = 2 * std::numbers::pi;
   const double bound = c.spec.time_scaling.inertial_bound;
   Snapshots snaps(c.spec.output, sys);
   ServoIntegral integral(ts.modulus, c.servo.settings().alpha, sys.dt(), ts.T1);
-  FluidBoundary fluid(c, v0, sys.dt() / (L.frequency * ts.T_sim));
+  FluidBoundary fluid(c, S.v0, sys.dt() / (L.frequency * ts.T_sim));
 
-  double phase = 0, sim_time = 0, next_record = 0, i_smooth = 0, clock = 1;
-  double q_prev = wave.q(0), slope_prev = 0;
-  long step = 0;
+  // Everything the loop carries from one step to the next, saved or restored at its top.
+  auto checkpoint = [&](dem::StateArchive& a) {
+    if (a.saving()) {  // these two are restored before the stage begins (replica.cpp)
+      sys.checkpoint(a);
+      TimeScale t = ts;
+      a.value("time_scale", t);
+    }
+    c.servo.checkpoint(a);
+    integral.checkpoint(a);
+    fluid.checkpoint(a);
+    crit.checkpoint(a);
+    snaps.checkpoint(a);
+    a.value("loop", S);
+    checkpoint_result(a, res);
+  };
+  if (resumed) checkpoint(*resumed);
+  const double v0 = S.v0, h0 = S.h0;
+
   const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  auto elapsed = [&] {
+    return S.seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
 
   auto record = [&](int event, const Stresses& st, double q_target, double eps_a, double ru,
                     double i_now) {
     StateRecord r;
     r.event = event;
-    r.cycle = phase / two_pi;
+    r.cycle = S.phase / two_pi;
     r.time = r.cycle / L.frequency;
-    r.sim_time = sim_time;
+    r.sim_time = S.sim_time;
     r.eps_a = eps_a;
     r.eps_v = c.cell.volumetric_strain(v0);
     r.q_target = q_target;
@@ -65,30 +98,39 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
     if (event == 1 || event == 2) res.q_error_max = std::max(res.q_error_max, std::abs(r.q - q_target) / sigma_d);
   };
 
-  for (;; ++step) {
+  for (;; ++S.step) {
+    const double cycle = S.phase / two_pi;
+    if (checkpoints.due(cycle)) {
+      const double before = S.seconds_before;
+      S.seconds_before = elapsed();  // where a resumed loop's clock starts
+      dem::StateArchive saved(dem::StateArchive::Mode::save);
+      checkpoint(saved);
+      S.seconds_before = before;
+      checkpoints.write(saved, cycle);
+      stop_if_requested("cyclic loading (checkpoint written)");
+    }
     // The physical clock follows the waveform's: phase / (2 pi f) physical seconds, and
     // clock / (f T_sim) of them per simulated second (slowed with the waveform clock).
-    sys.set_physical_clock({phase / (two_pi * L.frequency), clock / (L.frequency * ts.T_sim)});
+    sys.set_physical_clock({S.phase / (two_pi * L.frequency), S.clock / (L.frequency * ts.T_sim)});
     sys.compute_forces();
     const Stresses st = c.cell.stresses();
-    const double cycle = phase / two_pi;
-    const double q_target = wave.q(phase);
+    const double q_target = wave.q(S.phase);
     const double eps_a = 1.0 - c.cell.height() / h0;
     const double ru = (s3c - st.radial) / s3c;
     const double i_now = inertial_number(c, c.servo.axial_rate(), st.p());
-    const double slope = q_target - q_prev;
-    const bool reversal = step > 1 && slope * slope_prev < 0;
+    const double slope = q_target - S.q_prev;
+    const bool reversal = S.step > 1 && slope * S.slope_prev < 0;
     crit.update(cycle, ru, eps_a, reversal);
     res.eps_v_max = std::max(res.eps_v_max, std::abs(c.cell.volumetric_strain(v0)));
 
-    if (reversal) record(slope_prev > 0 ? 1 : 2, st, q_target, eps_a, ru, i_now);
-    if (cycle >= next_record) {
+    if (reversal) record(S.slope_prev > 0 ? 1 : 2, st, q_target, eps_a, ru, i_now);
+    if (cycle >= S.next_record) {
       record(0, st, q_target, eps_a, ru, i_now);
-      next_record += c.spec.output.interval;
+      S.next_record += c.spec.output.interval;
     }
     snaps.maybe_write(cycle, sys);
-    if (slope != 0) slope_prev = slope;
-    q_prev = q_target;
+    if (slope != 0) S.slope_prev = slope;
+    S.q_prev = q_target;
     if (crit.primary_met() || cycle >= double(L.cycles)) {
       record(3, st, q_target, eps_a, ru, i_now);  // the state the outcome was decided on
       break;
@@ -98,19 +140,19 @@ void run_cyclic(LabContext& c, const TimeScale& ts) {
     c.servo.apply_undrained(st, AxisControl::stress(st.radial + q_target), v_hold, &integral);
     const double dt = sys.dt();
     sys.advance();
-    sim_time += dt;
-    i_smooth += 0.01 * (i_now - i_smooth);
-    clock = i_smooth > bound ? bound / i_smooth : 1.0;
-    res.clock_min = std::min(res.clock_min, clock);
-    res.inertial_max = std::max(res.inertial_max, i_smooth);
-    phase += two_pi * dt / ts.T_sim * clock;
-    if (step % 2000 == 0) {
+    S.sim_time += dt;
+    S.i_smooth += 0.01 * (i_now - S.i_smooth);
+    S.clock = S.i_smooth > bound ? bound / S.i_smooth : 1.0;
+    res.clock_min = std::min(res.clock_min, S.clock);
+    res.inertial_max = std::max(res.inertial_max, S.i_smooth);
+    S.phase += two_pi * dt / ts.T_sim * S.clock;
+    if (S.step % 2000 == 0) {
       const double remaining = cycle > 0.05 ? elapsed() / cycle * (double(L.cycles) - cycle) : -1.0;
       c.progress.tick("cyclic", cycle, ru, eps_a, elapsed(), remaining);
     }
   }
   fluid.finish();
-  res.cycles_run = phase / two_pi;
+  res.cycles_run = S.phase / two_pi;
   res.liquefied = crit.primary_met();
   res.censored = !res.liquefied;
   res.flow_first_load = crit.flow_first_load();

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "dem/state_archive.hpp"
 #include "io/drainage_laws.hpp"
 #include "io/replica_spec.hpp"
 
@@ -31,6 +32,8 @@ class DrainageLaw {
   // Fluid energies since start(), J: stored in the compressed fluid, dissipated by drainage.
   virtual double stored() const { return 0; }
   virtual double drained() const { return 0; }
+  // Saves or restores the law's state since start() (a checkpoint).
+  virtual void checkpoint(dem::StateArchive&) {}
 };
 
 // Builds the configured law (validated by the config reader against its declaration).

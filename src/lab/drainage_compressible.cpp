@@ -28,6 +28,11 @@ class Compressible final : public DrainageLaw {
                                std::to_string(K) + " Pa): K_f must exceed n K = " +
                                std::to_string(n_ * K) + " Pa");
   }
+  void checkpoint(dem::StateArchive& a) override {
+    a.value("volume0", v0_);
+    a.value("porosity", n_);
+    a.value("u", u_);
+  }
   double target_volume(double u, double) override {
     u_ = u;
     return v0_ * (1.0 - n_ * u / kf_);

@@ -37,6 +37,10 @@ class Partial final : public DrainageLaw {
                                "physical step " + std::to_string(dt_phys) + " s (K <= " +
                                std::to_string(K) + " Pa); lower the permeability");
   }
+  void checkpoint(dem::StateArchive& a) override {
+    a.value("volume", v_);
+    a.value("drained", drained_);
+  }
   double target_volume(double u, double dt_phys) override {
     const double dv = v_ * kappa_ * u * dt_phys;  // expelled this step
     drained_ += u * dv;

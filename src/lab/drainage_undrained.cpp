@@ -9,6 +9,7 @@ class Undrained final : public DrainageLaw {
  public:
   void start(double volume, double) override { v0_ = volume; }
   double target_volume(double, double) override { return v0_; }
+  void checkpoint(dem::StateArchive& a) override { a.value("volume0", v0_); }
 
  private:
   double v0_ = 0;

@@ -29,6 +29,15 @@ double FluidBoundary::volume_for(double u) {
   return law_->target_volume(u, sys.physical_clock().rate * sys.dt());
 }
 
+void FluidBoundary::checkpoint(dem::StateArchive& a) {
+  const dem::StateArchive::Scope scope(a, "fluid");
+  a.value("u_prev", u_prev_);
+  a.value("v_prev", v_prev_);
+  a.value("first", first_);
+  const dem::StateArchive::Scope law(a, "law");
+  law_->checkpoint(a);
+}
+
 void FluidBoundary::finish() {
   c_.result.fluid_stored = law_->stored();
   c_.result.fluid_drained = law_->drained();

@@ -11,6 +11,7 @@
 
 #include "lab/snapshots.hpp"
 #include "lab/stages.hpp"
+#include "lab/stop_request.hpp"
 
 namespace liq::lab {
 
@@ -30,6 +31,7 @@ void run_monotonic(LabContext& c, const TimeScale& ts) {
   double sim_time = 0, next_record = 0, sxy = 0, sxx = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (long step = 0;; ++step) {
+    if (step % 1000 == 0) stop_if_requested("monotonic loading");
     sys.compute_forces();
     const Stresses st = c.cell.stresses();
     const double eps_a = 1.0 - c.cell.height() / h0;

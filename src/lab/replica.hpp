@@ -20,7 +20,9 @@ struct StageCheck {
 };
 
 struct ReplicaResult {
-  std::string status = "ok";  // "ok" or "failed" (never a fake result)
+  // "ok", "failed" (never a fake result) or "interrupted" (stopped on request, after its
+  // checkpoint if it had reached one: not a result, never stored)
+  std::string status = "ok";
   std::string reason;         // why it failed
   std::string stage;          // the stage running when it ended (the last one when ok)
   // Outcome (cyclic): cycles to liquefaction by the primary criterion; the cycle limit when
@@ -75,6 +77,14 @@ class Progress {
   }
 };
 
-ReplicaResult run_replica(const io::ReplicaSpec& spec, Progress& progress);
+// Where a replica keeps its checkpoints (checkpoint.hpp); by default it keeps none.
+struct CheckpointSettings {
+  std::string path;    // "" = no checkpoints
+  double every = 0;    // cycles between checkpoints; 0 = only when a stop is requested
+  bool resume = true;  // continue from `path` if it holds this replica's checkpoint
+};
+
+ReplicaResult run_replica(const io::ReplicaSpec& spec, Progress& progress,
+                          const CheckpointSettings& checkpoints = {});
 
 }  // namespace liq::lab

@@ -38,6 +38,13 @@ void Servo::apply_undrained(const Stresses& now, AxisControl axial, double volum
   cell_.set_constant_volume_rates(axial_rate_, volume0);
 }
 
+void Servo::checkpoint(dem::StateArchive& a) {
+  const dem::StateArchive::Scope scope(a, "servo");
+  a.value("calls", calls_);
+  a.value("stiffness", k_);
+  a.value("axial_rate", axial_rate_);
+}
+
 double unbalanced_ratio(const dem::System& s) {
   const auto& pl = s.pairs();
   const auto& normal = *s.particle_model().normal;

@@ -6,6 +6,7 @@
 // K the boundary stiffness dsigma/deps from the current contacts (for a wall, K = kn Nc
 // H/(2A): PFC's G = alpha A/(kn Nc dt)), so that a step removes the fraction alpha of the error.
 // Rates are capped at max_strain_per_step/dt: a wall with no contacts cannot rush ahead.
+#include "dem/state_archive.hpp"
 #include "lab/servo_integral.hpp"
 #include "lab/triaxial_cell.hpp"
 
@@ -36,6 +37,7 @@ class Servo {
                        ServoIntegral* integral = nullptr);
   double axial_rate() const { return axial_rate_; }  // last applied, 1/s
   const ServoSettings& settings() const { return s_; }
+  void checkpoint(dem::StateArchive& a);  // its stiffness estimates and their age
 
  private:
   double rate_for(const AxisControl& c, double sigma, double stiffness) const;

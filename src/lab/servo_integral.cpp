@@ -8,6 +8,14 @@ namespace liq::lab {
 ServoIntegral::ServoIntegral(double M, double alpha, double dt, double T1)
     : M_(M), alpha_(alpha), dt_(dt), T1_(T1), forget_(std::exp(-double(kSample) * dt / T1)) {}
 
+void ServoIntegral::checkpoint(dem::StateArchive& a) {
+  const dem::StateArchive::Scope scope(a, "servo_integral");
+  for (auto [name, x] : {std::pair{"M", &M_}, {"alpha", &alpha_}, {"dt", &dt_}, {"T1", &T1_}, {"forget", &forget_},
+                         {"r_i", &r_i_}, {"s_qe", &s_qe_}, {"s_ee", &s_ee_}, {"q0", &q0_}, {"h0", &h0_}})
+    a.value(name, *x);
+  a.value("steps", steps_);
+}
+
 double ServoIntegral::tangent_stiffness() const {
   // Until the specimen has strained, the modulus measured before loading. A flowing specimen
   // (slope near zero or negative) is held at M / 100, where T_i is a few T_1: the integral keeps

@@ -16,6 +16,8 @@
 // weighs nothing), and kept within [M / 100, M] of the modulus M measured before loading.
 // T_i = 2 tau (zeta 0.71), but never below T_1 / 4, the time a wall move takes to cross the
 // specimen: a faster integral would act on wave transit, not on the skeleton.
+#include "dem/state_archive.hpp"
+
 namespace liq::lab {
 
 class ServoIntegral {
@@ -31,6 +33,7 @@ class ServoIntegral {
   double rate(double r_p, double cap, double q, double height, double K);
   double tangent_stiffness() const;              // K_t, Pa
   double T_i(double K) const;                    // s
+  void checkpoint(dem::StateArchive& a);
 
  private:
   static constexpr long kSample = 50;  // steps per stiffness increment

@@ -17,6 +17,20 @@ void Snapshots::maybe_write(double progress, const dem::System& s) {
   while (!dir_.empty() && next_ < at_.size() && progress >= at_[next_]) write(at_[next_++], s);
 }
 
+void Snapshots::checkpoint(dem::StateArchive& a) {
+  const dem::StateArchive::Scope scope(a, "snapshots");
+  a.value("next", next_);
+  for (auto [name, list] : {std::pair{"particles", &particles_}, {"contacts", &contacts_}}) {
+    std::vector<double> at;
+    std::vector<std::string> file;
+    for (const auto& [x, f] : *list) at.push_back(x), file.push_back(f);
+    a.values(std::string(name) + "/at", at);
+    a.texts(std::string(name) + "/file", file);
+    list->clear();
+    for (std::size_t k = 0; k < at.size(); ++k) list->emplace_back(at[k], file[k]);
+  }
+}
+
 void Snapshots::write(double at, const dem::System& s) {
   const auto& p = s.particles();
   io::VtkParticles vp;

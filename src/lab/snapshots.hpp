@@ -15,6 +15,7 @@ class Snapshots {
   Snapshots(const io::OutputSpec& out, const dem::System& s);
   // Writes a snapshot when `progress` (cycles) passes the next requested value.
   void maybe_write(double progress, const dem::System& s);
+  void checkpoint(dem::StateArchive& a);  // which snapshots were written, for the .pvd series
 
  private:
   void write(double at, const dem::System& s);

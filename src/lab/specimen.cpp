@@ -10,6 +10,7 @@
 #include "dem/effect.hpp"
 #include "lab/grading.hpp"
 #include "lab/random_addition.hpp"
+#include "lab/stop_request.hpp"
 #include "measure/contacts.hpp"
 #include "stats/random.hpp"
 
@@ -74,6 +75,18 @@ long core_particles(const TriaxialCell& cell, double d50) {
 }
 
 namespace {
+// The material's system with friction mu and its effects, no particles yet.
+std::unique_ptr<dem::System> material_system(const io::MaterialSpec& m, double mu) {
+  auto system = std::make_unique<dem::System>(with_friction(m.contact, mu),
+                                              dem::make_contact_model(m.wall_contact));
+  system->set_local_damping(kPrepDamping);
+  // Preparation and consolidation have no physical duration: rate effects act at their
+  // quasi-static limit until the loading stage sets the lab's clock.
+  system->set_physical_clock({0.0, 0.0});
+  for (const auto& e : m.effects) system->add_effect(dem::make_effect(e.name, e.params));
+  return system;
+}
+
 struct Built {
   std::unique_ptr<TriaxialCell> cell;
   double d50 = 0;
@@ -87,13 +100,7 @@ Built build(const io::MaterialSpec& m, const io::SpecimenSpec& s, long particles
   std::vector<double> r = grading.sample_radii(std::size_t(particles), rng);
   for (auto& x : r) x *= shrink;
   const double vs = solid_volume(r);
-  auto system = std::make_unique<dem::System>(with_friction(m.contact, mu),
-                                              dem::make_contact_model(m.wall_contact));
-  system->set_local_damping(kPrepDamping);
-  // Preparation and consolidation have no physical duration: rate effects act at their
-  // quasi-static limit until the loading stage sets the lab's clock.
-  system->set_physical_clock({0.0, 0.0});
-  for (const auto& e : m.effects) system->add_effect(dem::make_effect(e.name, e.params));
+  auto system = material_system(m, mu);
   Built b;
   b.d50 = grading.d50();
   if (s.geometry == "periodic") {
@@ -127,6 +134,15 @@ dem::ContactModel with_friction(const dem::ContactModelSpec& spec, double mu) {
   return dem::make_contact_model(s);
 }
 
+std::unique_ptr<TriaxialCell> empty_cell(const io::MaterialSpec& m, const io::SpecimenSpec& s) {
+  auto system = material_system(m, material_mu(m));
+  if (s.geometry == "periodic") {
+    system->set_periodic_cell(Vec3::Ones());
+    return make_periodic_cell(std::move(system));
+  }
+  return make_cylinder_cell(std::move(system), 0, 0, 1, 1);
+}
+
 long particle_count(const io::MaterialSpec& m, const io::SpecimenSpec& s, double e_target) {
   if (s.geometry == "periodic") return s.particles;
   const GradingCurve grading(m.grading, s.size_scale);
@@ -148,6 +164,7 @@ long hold_until_equilibrium(TriaxialCell& cell, Servo& servo, AxisControl axial,
   long good = 0, k = 0;
   double error = 1, ratio = 1;
   for (; k < max_steps; ++k) {
+    if (k % 1000 == 0) stop_if_requested("a servo-held stage");
     s.compute_forces();
     const Stresses st = cell.stresses();
     error = 0;

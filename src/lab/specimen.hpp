@@ -31,6 +31,10 @@ struct Specimen {
 // The contact model of the material with another friction coefficient.
 dem::ContactModel with_friction(const dem::ContactModelSpec& spec, double mu);
 
+// A cell of the specimen's geometry holding the material's system (its friction and effects)
+// and no particles: the frame a checkpoint's state is restored into (checkpoint.hpp).
+std::unique_ptr<TriaxialCell> empty_cell(const io::MaterialSpec& m, const io::SpecimenSpec& s);
+
 // Number of particles for the spec (periodic: given; cylinder: from the target void ratio).
 long particle_count(const io::MaterialSpec& m, const io::SpecimenSpec& s, double e_target);
 

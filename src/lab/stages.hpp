@@ -60,6 +60,7 @@ class FluidBoundary {
   // physical duration comes from the engine's physical clock.
   double volume_for(double u);
   void finish();
+  void checkpoint(dem::StateArchive& a);
 
  private:
   LabContext& c_;
@@ -70,7 +71,10 @@ class FluidBoundary {
 
 // Cyclic undrained loading at constant volume until the primary liquefaction criterion or the
 // cycle limit (cyclic_loading.cpp).
-void run_cyclic(LabContext& c, const TimeScale& ts);
+// With checkpoints (checkpoint.hpp) it saves its state when they are due, and stops with
+// Interrupted after one written on a stop request; `resumed` continues a saved state.
+class Checkpoints;
+void run_cyclic(LabContext& c, const TimeScale& ts, Checkpoints& checkpoints, dem::StateArchive* resumed);
 
 // Monotonic undrained (CU) compression to the target axial strain (monotonic_loading.cpp).
 void run_monotonic(LabContext& c, const TimeScale& ts);

@@ -2,6 +2,7 @@
 
 #include "lab/specimen.hpp"
 #include "lab/stages.hpp"
+#include "lab/stop_request.hpp"
 
 namespace liq::lab {
 
@@ -50,6 +51,7 @@ void apply_static_shear(LabContext& c) {
     long k = 0, good = 0;
     double error = 1;
     for (; k < ramp + 2000000 && good < window; ++k) {
+      if (k % 1000 == 0) stop_if_requested("static shear");
       sys.compute_forces();
       const Stresses st = c.cell.stresses();
       const double q_target = ss.q * std::min(1.0, double(k + 1) / double(ramp));

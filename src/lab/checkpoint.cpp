@@ -1,0 +1,121 @@
+#include "lab/checkpoint.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "io/checkpoint_file.hpp"
+#include "lab/replica_file.hpp"
+#include "lab/stop_request.hpp"
+#include "liq/version.hpp"
+#include "stats/hash.hpp"
+
+namespace liq::lab {
+namespace {
+
+// The executable's bytes: a checkpoint resumes bitwise only in the build that wrote it.
+std::uint64_t build_hash() {
+  static const std::uint64_t h = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return stats::finalise(stats::hash64(bytes.data(), bytes.size()));
+  }();
+  return h;
+}
+
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+}  // namespace
+
+std::string checkpoint_key(const io::ReplicaSpec& spec) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%016llx-%016llx",
+                static_cast<unsigned long long>(stats::hash64(std::string("liq ") + kVersion + "\n" + spec.resolved_yaml)),
+                static_cast<unsigned long long>(build_hash()));
+  return b;
+}
+
+Checkpoints::Checkpoints(const CheckpointSettings& settings, const io::ReplicaSpec& spec, Progress& progress)
+    : s_(settings), progress_(progress) {
+  if (enabled()) key_ = checkpoint_key(spec);
+  next_ = s_.every;
+}
+
+std::optional<dem::StateArchive> Checkpoints::resume_from() {
+  if (!enabled() || !std::filesystem::exists(s_.path)) return std::nullopt;
+  if (!s_.resume) {
+    progress_.info("checkpoint " + s_.path + " exists but is not resumed (no --resume): the replica starts "
+                   "from the beginning and replaces it");
+    return std::nullopt;
+  }
+  const std::string problem = io::checkpoint_problem(s_.path, key_);
+  if (!problem.empty()) {
+    if (problem.rfind("sealed as replica", 0) == 0) {
+      progress_.info("checkpoint " + s_.path + " is of another replica or build (" + problem +
+                     "): the replica starts from the beginning and replaces it");
+    } else {
+      std::filesystem::rename(s_.path, s_.path + ".corrupt");
+      progress_.info("checkpoint " + s_.path + " is damaged (" + problem + "): moved aside as " + s_.path +
+                     ".corrupt; the replica starts from the beginning");
+    }
+    return std::nullopt;
+  }
+  io::CheckpointHeader h;
+  dem::StateArchive a(dem::StateArchive::Mode::restore, io::read_checkpoint(s_.path, h));
+  seconds_before_ = h.wall_seconds;
+  if (s_.every > 0) next_ = (std::floor(h.cycle / s_.every) + 1) * s_.every;
+  progress_.info("resumed from checkpoint " + s_.path + " at cycle " + fmt("%.3f", h.cycle) + " (" + h.stage + ")");
+  return a;
+}
+
+bool Checkpoints::due(double cycle) const {
+  return enabled() && ((s_.every > 0 && cycle >= next_) || stop_requested());
+}
+
+void Checkpoints::write(const dem::StateArchive& saved, double cycle) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double wall = seconds_before_ + std::chrono::duration<double>(t0 - t0_).count();
+  io::write_checkpoint(s_.path, {key_, "cyclic loading", cycle, wall}, saved.blocks());
+  last_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  last_bytes_ = std::filesystem::file_size(s_.path);
+  if (s_.every > 0) next_ = (std::floor(cycle / s_.every) + 1) * s_.every;
+  progress_.info("checkpoint at cycle " + fmt("%.3f", cycle) + ": " + s_.path + " (" +
+                 fmt("%.2f MB", 1e-6 * double(last_bytes_)) + ", " + fmt("%.3f s", last_seconds_) + ")");
+}
+
+void Checkpoints::remove() const {
+  if (enabled()) std::filesystem::remove(s_.path);
+}
+
+void checkpoint_result(dem::StateArchive& a, ReplicaResult& r) {
+  const dem::StateArchive::Scope scope(a, "result");
+  for (const ResultField& f : result_fields()) a.value(f.name, r.*f.member);
+  a.text("status", r.status);
+  a.text("reason", r.reason);
+  a.text("stage", r.stage);
+  a.text("primary", r.primary);
+  a.text("packing_digest", r.packing_digest);
+  a.value("liquefied", r.liquefied);
+  a.value("censored", r.censored);
+  a.value("flow_first_load", r.flow_first_load);
+  a.value("particles", r.particles);
+  long stages = long(r.stages.size());
+  a.value("stages", stages);
+  r.stages.resize(std::size_t(stages));
+  for (std::size_t k = 0; k < r.stages.size(); ++k) {
+    a.text("stage/" + std::to_string(k) + "/name", r.stages[k].stage);
+    a.value("stage/" + std::to_string(k) + "/steps", r.stages[k].steps);
+    a.value("stage/" + std::to_string(k) + "/equilibrium", r.stages[k].equilibrium);
+  }
+  a.values("series", r.series);
+  a.values("extrema", r.extrema);
+}
+
+}  // namespace liq::lab
