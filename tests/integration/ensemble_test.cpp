@@ -24,10 +24,12 @@
 #include "stats/intervals.hpp"
 #include "stats/two_stage.hpp"
 #include "support/lab_fixtures.hpp"
+#include "support/processes.hpp"
 
 namespace liq {
 namespace {
 namespace fs = std::filesystem;
+using namespace test::processes;
 
 const std::string kLiq = std::string(LIQ_BINARY_DIR) + "/liq";
 
@@ -65,95 +67,6 @@ std::vector<std::string> mpirun(int ranks, const std::string& study, const std::
   argv.insert(argv.end(), {kLiq, "ensemble", study, "-o", out});
   if (!extra.empty()) argv.push_back(extra);
   return argv;
-}
-
-void allow_root() {
-  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-}
-
-// Starts argv in a new session (so the whole job can be killed at once); output to `log`.
-pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
-  allow_root();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    setsid();
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> a;
-    for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-    a.push_back(nullptr);
-    execvp(a[0], a.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-int run(const std::vector<std::string>& argv, const std::string& log) { return wait_exit(spawn(argv, log)); }
-
-std::string read_file(const std::string& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// SIGKILL to every process of the session: mpirun and all ranks at the same instant, as a
-// node losing power would.
-void kill_session(pid_t sid) {
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream st(e.path() / "stat");
-    std::string line;
-    std::getline(st, line);
-    const auto close = line.rfind(')');
-    if (close == std::string::npos) continue;
-    std::istringstream rest(line.substr(close + 2));
-    std::string state;
-    long ppid, pgrp, session;
-    rest >> state >> ppid >> pgrp >> session;
-    if (session == sid) kill(std::stol(name), SIGKILL);
-  }
-}
-
-// Every dataset under the given groups, as raw bytes: identical bytes = identical results.
-std::map<std::string, std::string> datasets(const std::string& file, const std::vector<std::string>& groups) {
-  std::map<std::string, std::string> out;
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  EXPECT_GE(f, 0) << file;
-  struct Ctx {
-    hid_t f;
-    std::string base;
-    std::map<std::string, std::string>* out;
-  };
-  for (const auto& g : groups) {
-    Ctx ctx{f, g, &out};
-    H5Ovisit_by_name2(
-        f, g.c_str(), H5_INDEX_NAME, H5_ITER_INC,
-        [](hid_t loc, const char* name, const H5O_info_t* info, void* p) -> herr_t {
-          auto* c = static_cast<Ctx*>(p);
-          if (info->type != H5O_TYPE_DATASET) return 0;
-          const hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
-          const hid_t t = H5Dget_type(d);
-          const hid_t s = H5Dget_space(d);
-          std::string bytes(std::size_t(H5Sget_simple_extent_npoints(s)) * H5Tget_size(t), '\0');
-          if (!bytes.empty()) H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
-          (*c->out)[c->base + "/" + name] = bytes;
-          H5Sclose(s), H5Tclose(t), H5Dclose(d);
-          return 0;
-        },
-        &ctx, H5O_INFO_BASIC, H5P_DEFAULT);
-  }
-  H5Fclose(f);
-  return out;
 }
 
 // The parts of a study file that must not depend on ranks, order or interruptions: the

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Checkpoint and restart of one replica (issue 13, acceptance 1 and 5): the replica run whole,
+# and the same replica killed with SIGKILL right after its first checkpoint (cycle 1) and
+# resumed; their result lines and every record must be the same bits. Prints the checkpoint's
+# size and write time and the replica's particles.
+# Usage: bash bench/restart/run.sh [config] [cycle limit]; default configs/table2/1.yaml (the
+# paper-scale cylinder, ~12k spheres, ~3 min per cycle on one core; its density limits take
+# ~35 min once if not cached) and 3 cycles: about 25 min, the two runs side by side on 2 cores.
+# CI runs `bash bench/restart/run.sh configs/quick.yaml 3` (600 spheres, a reduced but real run).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+config=${1:-configs/table2/1.yaml}
+cycles=${2:-3}
+out=build/bench-restart/$(basename "$config" .yaml)
+rm -rf "$out"
+mkdir -p "$out"
+run() { exec build/liq run "$config" --set loading.cycles="$cycles" --set output.vtk_dir="$out/vtk_$1" "${@:2}"; }
+start=$(date +%s)
+run whole -o "$out/whole.h5" --checkpoint-every 0 > "$out/whole.out" 2> "$out/whole.err" &
+whole=$!
+run cut -o "$out/cut.h5" --checkpoint-every 1 > "$out/cut1.out" 2> "$out/cut1.err" &
+cut=$!
+until [ -e "$out/cut.h5.checkpoint" ]; do
+  kill -0 "$cut" 2> /dev/null || { echo "the cut run ended before its first checkpoint:"; cat "$out/cut1.err"; exit 1; }
+  sleep 0.2
+done
+kill -KILL "$cut"
+wait "$cut" || true
+echo "killed after: $(grep 'checkpoint at cycle' "$out/cut1.err")"
+(run cut -o "$out/cut.h5" --checkpoint-every 1 --resume > "$out/cut2.out" 2> "$out/cut2.err")
+wait "$whole"
+grep -h "resumed from\|checkpoint at cycle\|specimen:" "$out/cut1.err" "$out/cut2.err" | sed 's/^/  /'
+echo "whole:   $(tail -1 "$out/whole.out")"
+echo "resumed: $(tail -1 "$out/cut2.out")"
+/usr/bin/python3 - "$out/whole.h5" "$out/cut.h5" <<'PY'
+import sys, h5py, numpy as np
+a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
+names = [f"{g}/{k}" for g in ("series", "extrema") for k in a[g]]
+bad = [n for n in names if a[n].shape != b[n].shape or a[n][()].tobytes() != b[n][()].tobytes()]
+rows = len(a["series/cycle"]) + len(a["extrema/cycle"])
+print(f"records: {len(names)} fields x {rows} rows; differing bitwise: {len(bad)} {bad[:5]}")
+sys.exit(1 if bad else 0)
+PY
+[ "$(tail -1 "$out/whole.out")" == "$(tail -1 "$out/cut2.out")" ] || { echo "result lines differ"; exit 1; }
+echo "restart bitwise: yes ($(( $(date +%s) - start )) s)"
