@@ -15,6 +15,11 @@ function(liq_test_dir dir)
     set_tests_properties(${dir}/${name} PROPERTIES LABELS ${dir} TIMEOUT 1200)
   endforeach()
 endfunction()
+# `liq` with a test-only effect that crashes or hangs its replica (support/fault_effect.cpp):
+# the crash-isolation tests run studies with it, so `liq` itself never carries the fault.
+add_executable(liq_faults support/fault_effect.cpp)
+target_link_libraries(liq_faults PRIVATE liq_cli liq_lab liq_dem)
+set_target_properties(liq_faults PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 liq_test_dir(unit)
 liq_test_dir(physics)
 liq_test_dir(integration)

@@ -28,6 +28,7 @@ struct EnsembleOptions {
   bool resume = false, quiet = false, dry_run = false, retry_failed = false;
   double checkpoint_every = 0;
   double wall_time = 0;  // s; 0 = none
+  double watchdog = 1800;  // s
 };
 
 // What a study would run, before anyone spends a cluster allocation on it.
@@ -75,7 +76,7 @@ int run(const EnsembleOptions& o, int rank, int size) {
   if (refuse) return 2;
   const ensemble::ReplicaStore store(dir);
   const ensemble::EnsembleReport report = ensemble::run_ensemble(
-      plan, store, MPI_COMM_WORLD, {o.quiet, o.checkpoint_every, o.retry_failed});
+      plan, store, MPI_COMM_WORLD, {o.quiet, o.checkpoint_every, o.retry_failed, o.watchdog});
   long stopped = report.stopped_by.empty() ? 0 : 1;
   MPI_Bcast(&stopped, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   if (stopped) {
@@ -139,6 +140,12 @@ void add_ensemble_command(CLI::App& app) {
       ->transform(CLI::AsNumberWithUnit(std::map<std::string, double>{{"s", 1}, {"m", 60}, {"h", 3600}},
                                         CLI::AsNumberWithUnit::CASE_SENSITIVE))
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--watchdog", o->watchdog,
+                  "a replica that shows no progress this long (s, or 30m, 1h) fails as hung; 0: never")
+      ->transform(CLI::AsNumberWithUnit(std::map<std::string, double>{{"s", 1}, {"m", 60}, {"h", 3600}},
+                                        CLI::AsNumberWithUnit::CASE_SENSITIVE))
+      ->check(CLI::NonNegativeNumber)
+      ->default_str("30m");
   cmd->add_flag("--retry-failed", o->retry_failed, "with --resume: run the stored replicas that failed again");
   cmd->callback([o] {
     int provided = 0;

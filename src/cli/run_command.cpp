@@ -3,11 +3,16 @@
 // last stdout line is the result. In the cyclic stage a checkpoint (<output>.checkpoint) is
 // written every K cycles and on SIGTERM or SIGUSR1, which then end the run with exit code 6;
 // --resume continues from it (issue 13).
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
+#include <mutex>
+#include <thread>
 
 #include "cli/commands.hpp"
 #include "io/config_reader.hpp"
@@ -26,6 +31,44 @@ struct RunOptions {
   bool quiet = false;
   double checkpoint_every = 0;
   bool resume = false;
+  std::string seal_id;    // seal the output as a store's file of this replica id
+  int heartbeat_fd = -1;  // write a byte here every second in which the replica progressed
+};
+
+// Signs of life for a watching parent (liq ensemble's watchdog): a byte on `fd` every second
+// in which the replica's loops have polled (lab/stop_request.hpp), none while it is stuck.
+class Heartbeat {
+ public:
+  explicit Heartbeat(int fd) : fd_(fd) {
+    if (fd_ < 0) return;
+    std::signal(SIGPIPE, SIG_IGN);  // a parent gone is a failed write, not a death
+    thread_ = std::thread([this] { beat(); });
+  }
+  ~Heartbeat() {
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard lock(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+
+ private:
+  void beat() {
+    long seen = -1;
+    std::unique_lock lock(m_);
+    while (!cv_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; })) {
+      const long now = lab::polls();
+      if (now != seen && ::write(fd_, "b", 1) < 0) return;  // the parent is gone
+      seen = now;
+    }
+  }
+  int fd_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread thread_;
 };
 
 // Progress on stderr: one line rewritten in place on a terminal, a line every ~10 s otherwise.
@@ -77,14 +120,18 @@ int run(const RunOptions& o) {
   StderrProgress progress(o.quiet);
   lab::install_stop_handlers();
   const lab::CheckpointSettings checkpoints{o.output + ".checkpoint", o.checkpoint_every, o.resume};
-  const lab::ReplicaResult r = lab::run_replica(spec, progress, checkpoints);
+  lab::ReplicaResult r;
+  {
+    const Heartbeat heartbeat(o.heartbeat_fd);
+    r = lab::run_replica(spec, progress, checkpoints);
+  }
   progress.end_line();
   if (r.status == "interrupted") {
     std::fprintf(stderr, "liq run: %s; to continue, run the same command with --resume\n", r.reason.c_str());
     return 6;
   }
   try {
-    lab::write_replica_file(o.output, spec, r);
+    lab::write_replica_file(o.output, spec, r, o.seal_id);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "liq run: cannot write %s: %s\n", o.output.c_str(), e.what());
     return 4;
@@ -123,6 +170,9 @@ void add_run_command(CLI::App& app) {
                   "SIGTERM or SIGUSR1)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", o->resume, "continue from <output>.checkpoint if it holds this replica's checkpoint");
+  cmd->add_option("--seal-id", o->seal_id, "seal the output as a study store's file of this replica id (liq ensemble)");
+  cmd->add_option("--heartbeat-fd", o->heartbeat_fd,
+                  "write a byte to this descriptor every second the replica progresses (liq ensemble's watchdog)");
   cmd->callback([o] {
     const int rc = run(*o);
     if (rc) throw CLI::RuntimeError(rc);

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "ensemble/precision.hpp"
+#include "ensemble/replica_process.hpp"
 #include "io/replica_spec.hpp"
 #include "lab/stop_request.hpp"
 
@@ -32,24 +33,35 @@ void sleep_wait(MPI_Request& rq) {
 // How a replica's run ended, as a worker reports it to rank 0.
 enum Ended : long { kNotStored = 0, kStored = 1, kInterrupted = 2 };
 
-// Runs one replica (from its checkpoint, if it has one) and stores it.
-Ended execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTask& t, double checkpoint_every) {
+// Runs one replica in its own process (from its checkpoint, if it has one); the process
+// stores it. One that crashed, hung or could not start is stored here as failed, with why.
+Ended execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTask& t, const EnsembleSettings& s) {
+  const ProcessOutcome o =
+      run_replica_process(plan.study.base, t.overrides, store, t.id, {s.checkpoint_every, s.watchdog_seconds});
+  if (!s.quiet && o.kind != ProcessOutcome::interrupted)
+    std::fprintf(stderr, "ensemble: replica %s %s after %.1f s%s%s\n", t.id.c_str(),
+                 o.kind == ProcessOutcome::stored ? "stored" : "failed", o.seconds, o.detail.empty() ? "" : ": ",
+                 o.detail.c_str());
+  if (o.kind == ProcessOutcome::stored) return kStored;
+  if (o.kind == ProcessOutcome::interrupted) return kInterrupted;
+  if (o.kind == ProcessOutcome::not_stored) {
+    std::fprintf(stderr, "liq ensemble: replica %s: cannot store its result in %s: %s\n", t.id.c_str(),
+                 store.path(t.id).c_str(), o.detail.c_str());
+    return kNotStored;
+  }
   io::ReplicaSpec spec;
   lab::ReplicaResult r;
-  lab::Progress quiet;
-  const lab::CheckpointSettings checkpoints{store.checkpoint_path(t.id), checkpoint_every, true};
+  r.status = "failed";
+  r.stage = o.kind == ProcessOutcome::bad_config ? "configuration" : "process";
+  r.reason = o.detail;
+  r.wall_seconds = o.seconds;
   try {
     spec = io::read_replica_spec(plan.study.base, t.overrides);
-    r = lab::run_replica(spec, quiet, checkpoints);
   } catch (const std::exception& e) {  // the plan resolved it once; the files may have changed
-    r.status = "failed";
-    r.stage = "configuration";
     r.reason = e.what();
   }
-  if (r.status == "interrupted") return kInterrupted;
   try {
     store.put(t.id, spec, r);
-    std::remove(checkpoints.path.c_str());  // the result is whole
     return kStored;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "liq ensemble: replica %s: cannot store its result in %s: %s\n", t.id.c_str(),
@@ -209,8 +221,8 @@ class Scheduler {
 // Rank 0's own replicas run on this thread; the main thread hands them over through here.
 class LocalWorker {
  public:
-  LocalWorker(const StudyPlan& plan, const ReplicaStore& store, double checkpoint_every)
-      : thread_([this, &plan, &store, checkpoint_every] {
+  LocalWorker(const StudyPlan& plan, const ReplicaStore& store, const EnsembleSettings& settings)
+      : thread_([this, &plan, &store, settings] {
           for (;;) {
             long task;
             {
@@ -219,7 +231,7 @@ class LocalWorker {
               if (stop_) return;
               task = assigned_;
             }
-            const Ended ended = execute(plan, store, plan.tasks[task], checkpoint_every);
+            const Ended ended = execute(plan, store, plan.tasks[task], settings);
             std::lock_guard lock(m_);
             assigned_ = -1;
             finished_ = task;
@@ -276,7 +288,7 @@ EnsembleReport schedule(const StudyPlan& plan, const ReplicaStore& store, MPI_Co
                    plan.conditions.size(), r.needed, r.distinct, r.reused, size);
   }
   std::vector<int> idle;  // worker ranks waiting for a task
-  LocalWorker local(plan, store, settings.checkpoint_every);
+  LocalWorker local(plan, store, settings);
   double last_print = -1e9;
   for (;;) {
     bool progressed = false;
@@ -328,7 +340,7 @@ EnsembleReport schedule(const StudyPlan& plan, const ReplicaStore& store, MPI_Co
   return r;
 }
 
-void work(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, double checkpoint_every) {
+void work(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, const EnsembleSettings& settings) {
   long msg[2] = {-1, 0};
   for (;;) {
     MPI_Send(msg, 2, MPI_LONG, 0, kTagRequest, comm);
@@ -338,7 +350,7 @@ void work(const StudyPlan& plan, const ReplicaStore& store, MPI_Comm comm, doubl
     sleep_wait(rq);
     if (task < 0) return;
     msg[0] = task;
-    msg[1] = execute(plan, store, plan.tasks[task], checkpoint_every);
+    msg[1] = execute(plan, store, plan.tasks[task], settings);
   }
 }
 
@@ -353,7 +365,7 @@ EnsembleReport run_ensemble(const StudyPlan& plan, const ReplicaStore& store, MP
   if (rank == 0)
     r = schedule(plan, store, comm, size, settings);
   else
-    work(plan, store, comm, settings.checkpoint_every);
+    work(plan, store, comm, settings);
   sleeping_barrier(comm);
   return r;
 }

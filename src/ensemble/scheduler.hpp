@@ -1,5 +1,6 @@
 #pragma once
-// MPI scheduling of a study's replicas (DESIGN.md section 5). Every rank computes: rank 0's
+// MPI scheduling of a study's replicas (DESIGN.md section 5). Each replica runs in a child
+// process (replica_process.hpp), so a crash of its code fails that replica, not the rank. Every rank computes: rank 0's
 // main thread only schedules (it sleeps between polls) while a worker thread of rank 0 runs
 // replicas like every other rank. Dynamic: a rank asks for work when it is free and gets the
 // longest expected replica left (costs vary forty-fold; a condition's measured times replace
@@ -31,6 +32,7 @@ struct EnsembleSettings {
   // request). A resumed study continues every replica from its checkpoint.
   double checkpoint_every = 0;
   bool retry_failed = false;  // stored replicas with status failed run again
+  double watchdog_seconds = 0;  // a replica with no sign of progress this long fails as hung; 0: never
 };
 
 // Collective over comm; the report is meaningful on rank 0. On a stop request (SIGTERM,

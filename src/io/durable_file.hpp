@@ -2,6 +2,11 @@
 // Durable replacement of a file: the new content was written to `tmp`; it is fsync'd, renamed
 // over `path` (atomic on POSIX) and the directory entry fsync'd, so after a crash at any
 // moment `path` holds either the old content or the whole new one, never half of either.
+// A failure (a full disk, a failing device: fsync reports both) throws naming `path` and the
+// system's reason, removes `tmp` and leaves `path` as it was.
+//
+// Fault injection for tests: with LIQ_FAIL_WRITE=N:ENOSPC (or N:EIO) in the environment the Nth
+// commit of this process fails so, as a disk that fills up or fails at that moment would.
 #include <string>
 
 namespace liq::io {

@@ -82,10 +82,18 @@ bool Checkpoints::due(double cycle) const {
 void Checkpoints::write(const dem::StateArchive& saved, double cycle) {
   const auto t0 = std::chrono::steady_clock::now();
   const double wall = seconds_before_ + std::chrono::duration<double>(t0 - t0_).count();
-  io::write_checkpoint(s_.path, {key_, "cyclic loading", cycle, wall}, saved.blocks());
+  if (s_.every > 0) next_ = (std::floor(cycle / s_.every) + 1) * s_.every;
+  try {
+    io::write_checkpoint(s_.path, {key_, "cyclic loading", cycle, wall}, saved.blocks());
+  } catch (const std::exception& e) {
+    // A checkpoint only saves time: the replica goes on, and the last one written stays valid.
+    progress_.info("warning: the checkpoint at cycle " + fmt("%.3f", cycle) + " could not be written (" + e.what() +
+                   "); " + (std::filesystem::exists(s_.path) ? "the one before stays" : "there is none yet") +
+                   "; the replica goes on");
+    return;
+  }
   last_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   last_bytes_ = std::filesystem::file_size(s_.path);
-  if (s_.every > 0) next_ = (std::floor(cycle / s_.every) + 1) * s_.every;
   progress_.info("checkpoint at cycle " + fmt("%.3f", cycle) + ": " + s_.path + " (" +
                  fmt("%.2f MB", 1e-6 * double(last_bytes_)) + ", " + fmt("%.3f s", last_seconds_) + ")");
 }

@@ -239,6 +239,7 @@ Specimen prepare_by_radius_expansion(const io::MaterialSpec& m, const io::Specim
     f *= g;
     for (std::size_t i = 0; i < s.particles().size(); ++i)
       s.set_radius(i, s.particles().radius(i) * g);
+    stop_if_requested("preparation");
     for (int k = 0; k < 200; ++k, ++steps) s.step();
   }
   Specimen out;

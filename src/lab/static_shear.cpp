@@ -24,6 +24,7 @@ void apply_static_shear(LabContext& c) {
                    0, {}};
   if (ss.drainage == "drained") {
     for (long k = 0; k < ramp; ++k) {
+      if (k % 1000 == 0) stop_if_requested("static shear");
       sys.compute_forces();
       const double target = s3 + ss.q * double(k + 1) / double(ramp);
       c.servo.apply(c.cell.stresses(), AxisControl::stress(target), AxisControl::stress(s3));

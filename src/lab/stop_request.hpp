@@ -27,4 +27,9 @@ class Interrupted : public std::runtime_error {
 // Throws Interrupted when a stop was requested (the loops of the stages before cycling).
 void stop_if_requested(const char* stage);
 
+// How many times a stage's loop has asked whether to stop: it asks at least every thousand
+// steps in every stage, so a count that stands still means a replica that makes no progress
+// (a watchdog's sign of life; replica_process.hpp in the ensemble).
+long polls();
+
 }  // namespace liq::lab

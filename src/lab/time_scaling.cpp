@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "lab/stages.hpp"
+#include "lab/stop_request.hpp"
 #include "measure/contacts.hpp"
 #include "measure/porosity.hpp"
 
@@ -24,6 +25,7 @@ TimeScale measure_time_scale(LabContext& c, double stress_amplitude) {
   auto run = [&](long n, double rate) {
     double mean = 0;
     for (long k = 0; k < n; ++k) {
+      if (k % 1000 == 0) stop_if_requested("time scaling");
       sys.compute_forces();
       if (k >= n - window) mean += c.cell.stresses().axial / double(window);
       c.cell.set_constant_volume_rates(rate, v0);

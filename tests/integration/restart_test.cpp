@@ -1,9 +1,11 @@
 // Checkpoint and restart of one replica through `liq run` (issue 13, acceptance 1 and the
-// checkpoint faults of item 5). The quick replica at sigma_d 25 kPa liquefies at cycle 7
-// (~1 s per cycle here). A run stopped in any of these ways and resumed must give the result
-// line and every record of the run never stopped, bit for bit: SIGKILL right after the
-// checkpoint of cycle 1 and again after that of cycle 5, SIGTERM in mid-cycle, a checkpoint
-// cut short (it is moved aside and the replica starts again).
+// replica faults of item 5). The quick replica at sigma_d 25 kPa liquefies at cycle 7 (~1 s per
+// cycle here). A run stopped in any of these ways and resumed must give the result line and
+// every record of the run never stopped, bit for bit: SIGKILL right after the checkpoint of
+// cycle 1 and again after that of cycle 5; a checkpoint that cannot be written (a full disk:
+// the run goes on); SIGTERM in mid-cycle; a checkpoint cut short (moved aside, the replica
+// starts again); a result that cannot be written (exit 4, the checkpoint kept for --resume).
+// Write faults come from the durable-file layer's test hook (LIQ_FAIL_WRITE, io/durable_file.hpp).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -107,18 +109,29 @@ TEST(Restart, KilledAfterTheCheckpointsOfCycleOneAndFiveGivesTheSameBits) {
   wait_exit(second);
   EXPECT_NE(read_file(out + ".2.log").find("resumed from checkpoint " + ckpt + " at cycle 1.000"), std::string::npos)
       << read_file(out + ".2.log");
-  ASSERT_EQ(run(liq_run(out, {"--checkpoint-every", "1", "--resume"}), out + ".3.log"), 0) << read_file(out + ".3.log");
-  EXPECT_NE(read_file(out + ".3.log").find("at cycle 5.000"), std::string::npos) << read_file(out + ".3.log");
+  // Resumed again with the disk full at its first write, the checkpoint of cycle 6: a warning,
+  // and the run goes on.
+  setenv("LIQ_FAIL_WRITE", "1:ENOSPC", 1);
+  const int rc = run(liq_run(out, {"--checkpoint-every", "1", "--resume"}), out + ".3.log");
+  unsetenv("LIQ_FAIL_WRITE");
+  const std::string log = read_file(out + ".3.log");
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("at cycle 5.000"), std::string::npos) << log;
+  EXPECT_NE(log.find("warning: the checkpoint at cycle 6.000 could not be written (" + ckpt +
+                     ": cannot write: No space left on device"),
+            std::string::npos)
+      << log;
   expect_same_as_reference(finished(out, out + ".3.log"), "killed at cycles 1 and 5, resumed");
   EXPECT_FALSE(fs::exists(ckpt)) << "a finished replica's checkpoint is removed";
 }
 
-TEST(Restart, SigtermInMidCycleCheckpointsExitsSixAndResumesToTheSameBits) {
+TEST(Restart, SigtermInMidCycleCheckpointsAndResumesToTheSameBitsPastAResultThatCannotBeWritten) {
   const std::string out = (work_dir() / "sigterm.h5").string(), ckpt = out + ".checkpoint";
   const pid_t pid = spawn(liq_run(out, {}), out + ".1.log");  // no periodic checkpoints
-  // The time-scaling line comes just before loading; 1.5 s later the loading is in cycle 1-3.
+  // The time-scaling line comes just before loading; 3.5 s later the loading is in cycle 2-5
+  // (~1 s per cycle, slower when the machine is busy), short of liquefaction at 7.
   wait_for([&] { return read_file(out + ".1.log").find("steps/cycle") != std::string::npos; }, "loading");
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(3500));
   kill(pid, SIGTERM);
   ASSERT_EQ(wait_exit(pid), 6) << read_file(out + ".1.log");
   EXPECT_NE(read_file(out + ".1.log").find("stopped by SIGTERM"), std::string::npos) << read_file(out + ".1.log");
@@ -129,23 +142,35 @@ TEST(Restart, SigtermInMidCycleCheckpointsExitsSixAndResumesToTheSameBits) {
   EXPECT_GT(at, 0.0);
   EXPECT_LT(at, 7.0);
   EXPECT_NE(at, std::floor(at)) << "mid-cycle";
-  ASSERT_EQ(run(liq_run(out, {"--resume"}), out + ".2.log"), 0) << read_file(out + ".2.log");
-  expect_same_as_reference(finished(out, out + ".2.log"), "SIGTERM at cycle " + std::to_string(at));
-}
 
-TEST(Restart, ACheckpointCutShortIsMovedAsideAndTheReplicaRunsAgain) {
-  const std::string out = (work_dir() / "cut.h5").string(), ckpt = out + ".checkpoint";
-  const pid_t pid = spawn(liq_run(out, {"-q", "--checkpoint-every", "1"}), out + ".1.log");
-  wait_for([&] { return fs::exists(ckpt); }, ckpt);
-  kill(pid, SIGKILL);
-  wait_exit(pid);
-  fs::resize_file(ckpt, fs::file_size(ckpt) / 2);  // a copy cut short, a disk that lost the tail
-  ASSERT_EQ(run(liq_run(out, {"--checkpoint-every", "1", "--resume"}), out + ".2.log"), 0) << read_file(out + ".2.log");
-  const std::string log = read_file(out + ".2.log");
-  EXPECT_NE(log.find("checkpoint " + ckpt + " is damaged (cut short"), std::string::npos) << log;
+  // The checkpoint cut short (a copy cut short, a disk that lost its tail): moved aside, the
+  // replica starts from the beginning (stopped once that is seen; the whole rerun is a plain run).
+  fs::copy_file(ckpt, ckpt + ".kept");
+  fs::resize_file(ckpt, fs::file_size(ckpt) / 2);
+  const pid_t again = spawn(liq_run(out, {"--resume"}), out + ".2.log");
+  wait_for([&] { return read_file(out + ".2.log").find("starts from the beginning") != std::string::npos; },
+           "the damaged checkpoint's line");
+  kill(again, SIGKILL);
+  wait_exit(again);
+  EXPECT_NE(read_file(out + ".2.log").find("checkpoint " + ckpt + " is damaged (cut short"), std::string::npos)
+      << read_file(out + ".2.log");
   EXPECT_TRUE(fs::exists(ckpt + ".corrupt"));
-  EXPECT_EQ(log.find("resumed from"), std::string::npos) << log;
-  expect_same_as_reference(finished(out, out + ".2.log"), "checkpoint cut short");
+  fs::rename(ckpt + ".kept", ckpt);
+
+  // Resumed, with the result's write failing (a device error): exit 4 naming the file, and
+  // the checkpoint is kept, so nothing is lost.
+  setenv("LIQ_FAIL_WRITE", "1:EIO", 1);
+  const int rc = run(liq_run(out, {"--resume"}), out + ".3.log");
+  unsetenv("LIQ_FAIL_WRITE");
+  EXPECT_EQ(rc, 4) << read_file(out + ".3.log");
+  EXPECT_NE(read_file(out + ".3.log").find("cannot write " + out + ": " + out + ": cannot write: Input/output error"),
+            std::string::npos)
+      << read_file(out + ".3.log");
+  ASSERT_TRUE(fs::exists(ckpt));
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_EQ(run(liq_run(out, {"--resume"}), out + ".4.log"), 0) << read_file(out + ".4.log");
+  EXPECT_NE(read_file(out + ".4.log").find("resumed from checkpoint"), std::string::npos);
+  expect_same_as_reference(finished(out, out + ".4.log"), "SIGTERM at cycle " + std::to_string(at));
 }
 
 }  // namespace

@@ -1,0 +1,181 @@
+// A study under the faults of a cluster (issue 13, acceptance 2-4): stopped by its wall time
+// and by SIGUSR1 (Slurm's warning before the limit), each time resumed; a replica that
+// segfaults, one that aborts and one that hangs (a test-only effect compiled into liq_faults,
+// support/fault_effect.cpp); a disk that is full when the replicas are stored. After each the
+// study completes with the uninterrupted summary, or fails with a clear message and loses
+// nothing. The study: the quick replica at sigma_d 25 kPa on 2 packings, 2-cycle limit. Its
+// uninterrupted reference is the disk-full case's resume: the first run stored nothing and left
+// no checkpoint, so the resume computes every replica from the start, uninterrupted.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <thread>
+
+#include "io/hdf5_file.hpp"
+#include "support/lab_fixtures.hpp"
+#include "support/processes.hpp"
+
+namespace liq {
+namespace {
+namespace fs = std::filesystem;
+using namespace test::processes;
+
+fs::path work_dir() {
+  static const fs::path d = [] {
+    fs::path p = fs::path(LIQ_BINARY_DIR) / "test-interruption";
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+std::string write_study(const std::string& name, const std::string& body) {
+  const fs::path p = work_dir() / (name + ".yaml");
+  std::ofstream f(p);
+  f << "name: " << name << "\nseed: 7\nbase: " << test::config_path("quick.yaml") << "\n"
+    << "cache_dir: " << test::test_cache_dir() << "\n" << body;
+  return p.string();
+}
+
+const char* kStudy = "packings: 2\nset:\n  loading.cycles: 2\nfactors:\n  loading.amplitude: [25.0e3]\n";
+
+std::vector<std::string> mpirun(const std::string& study, const std::string& out, std::vector<std::string> extra,
+                                const std::string& exe = "liq") {
+  std::vector<std::string> argv = {"mpirun", "-np", "2", "--mca", "btl", "self,vader",
+                                   std::string(LIQ_BINARY_DIR) + "/" + exe, "ensemble", study, "-o", out};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+std::string out_path(const std::string& name) { return (work_dir() / (name + ".h5")).string(); }
+fs::path store_of(const std::string& out) { return fs::path(out).replace_extension().string() + ".replicas"; }
+
+// The condition and replica tables, the summaries and every replica's records.
+std::map<std::string, std::string> outcome(const std::string& file) {
+  auto d = datasets(file, {"/conditions", "/replica_table", "/summary"});
+  for (auto& [k, v] : datasets(file, {"/replicas"}))
+    if (k.find("/series/") != std::string::npos || k.find("/extrema/") != std::string::npos) d[k] = v;
+  return d;
+}
+
+void expect_same(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b,
+                 const std::string& what) {
+  ASSERT_GT(a.size(), 10u) << what;
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (const auto& [k, v] : a) {
+    auto it = b.find(k);
+    ASSERT_NE(it, b.end()) << what << ": " << k;
+    EXPECT_TRUE(it->second == v) << what << ": " << k << " differs";
+  }
+}
+
+long count(const fs::path& dir, const std::string& ending) {
+  long n = 0;
+  if (fs::exists(dir))
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string s = e.path().string();
+      n += s.size() >= ending.size() && s.compare(s.size() - ending.size(), ending.size(), ending) == 0;
+    }
+  return n;
+}
+
+void wait_for(const std::function<bool()>& ready, const std::string& what) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!ready()) {
+    ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::minutes(5)) << "waiting for " << what;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+std::vector<std::string> strings(const std::string& file, const std::string& group, const std::string& name) {
+  return io::H5File::open_read(file).root().open_group(group).read_strings(name);
+}
+
+// A full disk when the replicas are stored: every process's first durable write fails (the
+// replicas' files, then the study file). The study fails with the file and the reason, stores
+// nothing, and the resume completes: the uninterrupted reference of the tests below.
+struct DiskFull {
+  int rc = -1;
+  std::string log;
+  long stored = -1;
+  std::map<std::string, std::string> resumed;
+};
+const DiskFull& disk_full() {
+  static const DiskFull d = [] {
+    DiskFull r;
+    const std::string study = write_study("small", kStudy), out = out_path("diskfull");
+    setenv("LIQ_FAIL_WRITE", "1:ENOSPC", 1);
+    r.rc = run(mpirun(study, out, {}), out + ".1.log");
+    unsetenv("LIQ_FAIL_WRITE");
+    r.log = read_file(out + ".1.log");
+    r.stored = count(store_of(out), ".h5");
+    EXPECT_EQ(run(mpirun(study, out, {"--resume"}), out + ".2.log"), 0) << read_file(out + ".2.log");
+    EXPECT_NE(read_file(out + ".2.log").find("0 reused, 2 computed now"), std::string::npos)
+        << read_file(out + ".2.log");
+    r.resumed = outcome(out);
+    return r;
+  }();
+  return d;
+}
+const std::map<std::string, std::string>& reference() { return disk_full().resumed; }
+
+TEST(Interruption, ADiskFullWhenStoringFailsClearlyAndTheResumeCompletes) {
+  const DiskFull& d = disk_full();
+  const std::string out = out_path("diskfull");
+  EXPECT_EQ(d.rc, 4) << d.log;
+  EXPECT_NE(d.log.find("cannot store its result in " + store_of(out).string() + "/"), std::string::npos) << d.log;
+  EXPECT_NE(d.log.find("No space left on device"), std::string::npos) << d.log;
+  EXPECT_NE(d.log.find("cannot write " + out), std::string::npos) << d.log;
+  EXPECT_EQ(d.stored, 0);
+  ASSERT_GT(d.resumed.size(), 10u);
+}
+
+TEST(Interruption, WallTimeAndSigusr1StopCleanlyAndResumeGivesTheUninterruptedSummary) {
+  const auto& ref = reference();
+  const std::string study = write_study("small", kStudy), out = out_path("stopped");
+  // The wall time ends the first run during preparation or early loading.
+  ASSERT_EQ(run(mpirun(study, out, {"--wall-time", "3s", "--checkpoint-every", "0.5"}), out + ".1.log"), 6)
+      << read_file(out + ".1.log");
+  std::string log = read_file(out + ".1.log");
+  EXPECT_NE(log.find("stopped by the wall-time limit"), std::string::npos) << log;
+  EXPECT_NE(log.find("run the same command with --resume"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out)) << "an unfinished study writes no study file";
+
+  // Resumed; SIGUSR1 once a replica has written a checkpoint: it reaches mpirun, which passes it
+  // to the ranks, which pass a SIGTERM to their replicas' processes.
+  const pid_t pid = spawn(mpirun(study, out, {"--resume", "--checkpoint-every", "0.5"}), out + ".2.log");
+  wait_for([&] { return count(store_of(out), ".checkpoint") > 0; }, "a checkpoint");
+  kill(pid, SIGUSR1);
+  ASSERT_EQ(wait_exit(pid), 6) << read_file(out + ".2.log");
+  log = read_file(out + ".2.log");
+  EXPECT_NE(log.find("stopped by SIGUSR1"), std::string::npos) << log;
+  EXPECT_GE(count(store_of(out), ".checkpoint"), 1) << "the running replicas checkpointed";
+
+  ASSERT_EQ(run(mpirun(study, out, {"--resume", "--checkpoint-every", "0.5"}), out + ".3.log"), 0)
+      << read_file(out + ".3.log");
+  EXPECT_EQ(count(store_of(out), ".checkpoint"), 0) << "finished replicas leave no checkpoint";
+  expect_same(ref, outcome(out), "stopped twice and resumed vs uninterrupted");
+}
+
+TEST(Interruption, CrashingAndHangingReplicasFailWithTheirSignalAndTheStudyCompletes) {
+  const std::string study = write_study(
+      "faults", "packings: 1\nset:\n  loading.cycles: 1\nfactors:\n  material.effects: [\"[]\", "
+                "\"[{effect: fault, kind: 11}]\", \"[{effect: fault, kind: 6}]\", \"[{effect: fault, kind: 0}]\"]\n");
+  const std::string out = out_path("faults");
+  ASSERT_EQ(run(mpirun(study, out, {"--watchdog", "3s"}, "liq_faults"), out + ".log"), 0) << read_file(out + ".log");
+  const auto status = strings(out, "replica_table", "status");
+  const auto reason = strings(out, "replica_table", "reason");
+  ASSERT_EQ(status.size(), 4u);
+  EXPECT_EQ(status[0], "ok") << reason[0];
+  for (int k = 1; k < 4; ++k) EXPECT_EQ(status[k], "failed");
+  EXPECT_NE(reason[1].find("crashed: signal 11 (Segmentation fault)"), std::string::npos) << reason[1];
+  EXPECT_NE(reason[2].find("crashed: signal 6 (Aborted)"), std::string::npos) << reason[2];
+  EXPECT_NE(reason[3].find("hung: no sign of progress for 3 s"), std::string::npos) << reason[3];
+  EXPECT_NE(reason[1].find(".h5.log"), std::string::npos) << "names the replica's log: " << reason[1];
+}
+
+}  // namespace
+}  // namespace liq
