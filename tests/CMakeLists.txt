@@ -44,6 +44,13 @@ set_tests_properties(physics/loading_rate_test physics/trends_test PROPERTIES LA
 # The same cylinder as the consolidation test: after it, its density limits are in the cache.
 set_tests_properties(physics/loading_fidelity_test PROPERTIES LABELS "physics;long" COST 200
                      DEPENDS physics/consolidation_cylinder_test)
+# Restart: the quick replica's cuts in the everyday suite; every effect, law and the cylinder
+# (~10 min; the cylinder's density limits come from the consolidation test) are `long`.
+set_tests_properties(integration/restart_test PROPERTIES COST 60 ENVIRONMENT "GTEST_FILTER=Restart.*")
+add_test(NAME integration/restart_variants_long COMMAND integration_restart_test --gtest_filter=RestartVariants.*)
+set_tests_properties(integration/restart_variants_long PROPERTIES LABELS "integration;long" COST 600 TIMEOUT 3600
+                     DEPENDS physics/consolidation_cylinder_test)
+set_tests_properties(integration/interruption_test PROPERTIES COST 60)
 # MPI: every ensemble run is `mpirun -np 1..3` of the built liq, started by the test itself.
 set_tests_properties(integration/ensemble_test PROPERTIES COST 500 TIMEOUT 2400 DEPENDS integration/quick_cyclic_test)
 set_tests_properties(integration/study_file_test PROPERTIES COST 200 DEPENDS integration/quick_cyclic_test)

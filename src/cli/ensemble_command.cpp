@@ -82,8 +82,9 @@ int run(const EnsembleOptions& o, int rank, int size) {
   if (stopped) {
     if (rank == 0)
       std::fprintf(stderr,
-                   "liq ensemble: stopped by %s: %ld replicas finished now, %ld checkpointed in %s; the study "
-                   "is not finished; to continue, run the same command with --resume\n",
+                   "liq ensemble: stopped by %s: %ld replicas finished now, %ld stopped (with a checkpoint in %s "
+                   "if they had reached their cyclic stage); the study is not finished; to continue, run the "
+                   "same command with --resume\n",
                    report.stopped_by.c_str(), report.computed, report.interrupted, dir.c_str());
     return 6;
   }

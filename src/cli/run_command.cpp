@@ -3,6 +3,8 @@
 // last stdout line is the result. In the cyclic stage a checkpoint (<output>.checkpoint) is
 // written every K cycles and on SIGTERM or SIGUSR1, which then end the run with exit code 6;
 // --resume continues from it (issue 13).
+#include <pthread.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -60,7 +62,10 @@ class Heartbeat {
     std::unique_lock lock(m_);
     while (!cv_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; })) {
       const long now = lab::polls();
-      if (now != seen && ::write(fd_, "b", 1) < 0) return;  // the parent is gone
+      if (now != seen && ::write(fd_, "b", 1) < 0) {
+        lab::request_stop(SIGTERM);  // the parent is gone: checkpoint and stop
+        return;
+      }
       seen = now;
     }
   }
@@ -110,6 +115,18 @@ std::string count(double n) {
 }
 
 int run(const RunOptions& o) {
+  lab::install_stop_handlers();
+  // A replica process of liq ensemble starts with the stop signals blocked (until now, when
+  // their handlers exist), and stops when its parent dies rather than run on unwatched.
+  sigset_t stops;
+  sigemptyset(&stops);
+  sigaddset(&stops, SIGTERM);
+  sigaddset(&stops, SIGUSR1);
+  pthread_sigmask(SIG_UNBLOCK, &stops, nullptr);
+  if (o.heartbeat_fd >= 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() == 1) lab::request_stop(SIGTERM);  // the parent is gone already
+  }
   io::ReplicaSpec spec;
   try {
     spec = io::read_replica_spec(o.config, o.overrides);
@@ -118,7 +135,6 @@ int run(const RunOptions& o) {
     return 2;
   }
   StderrProgress progress(o.quiet);
-  lab::install_stop_handlers();
   const lab::CheckpointSettings checkpoints{o.output + ".checkpoint", o.checkpoint_every, o.resume};
   lab::ReplicaResult r;
   {

@@ -14,7 +14,9 @@ const std::vector<char>& StateArchive::get(const std::string& name, std::size_t 
   const auto it = blocks_.find(prefix_ + name);
   if (it == blocks_.end())
     throw std::runtime_error("checkpoint: it holds no state '" + prefix_ + name + "'");
-  if (size != std::size_t(-1) && it->second.size() != size) throw_size(name, it->second.size(), size);
+  if (size != std::size_t(-1) && it->second.size() != size)
+    throw std::runtime_error("checkpoint: the state '" + prefix_ + name + "' has " + std::to_string(it->second.size()) +
+                             " bytes, expected " + std::to_string(size));
   return it->second;
 }
 

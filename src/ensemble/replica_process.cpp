@@ -50,8 +50,10 @@ ProcessOutcome run_replica_process(const std::string& base, const std::vector<st
                                    const ReplicaStore& store, const std::string& id,
                                    const ProcessSettings& settings) {
   ProcessOutcome out;
-  const std::string file = store.path(id), log = file + ".log", exe = fs::read_symlink("/proc/self/exe").string();
-  std::vector<std::string> args = {exe, "run", base};
+  // The running executable itself (not the path it came from, which a rebuild may replace):
+  // every replica of a study runs the same build, and its checkpoints stay valid.
+  const std::string file = store.path(id), log = file + ".log", exe = "/proc/self/exe";
+  std::vector<std::string> args = {"liq", "run", base};
   for (const auto& o : overrides) args.insert(args.end(), {"--set", o});
   args.insert(args.end(), {"-o", file, "--seal-id", id, "--checkpoint-every", num(settings.checkpoint_every),
                            "--resume", "--heartbeat-fd", "3"});
@@ -68,14 +70,20 @@ ProcessOutcome run_replica_process(const std::string& base, const std::vector<st
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, beat[1], 3);  // the copy at 3 stays open across exec
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // Appended: a resumed replica's log keeps the lines of its earlier attempts.
+  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
-  sigset_t none, defaults;
-  sigemptyset(&none);
+  // The stop signals start blocked: one that arrives before the child's handlers exist waits
+  // for them (liq run unblocks them once installed) instead of killing it. All others are
+  // unblocked (MPI's threads may block some) and at their default action.
+  sigset_t stops, defaults;
+  sigemptyset(&stops);
+  sigaddset(&stops, SIGTERM);
+  sigaddset(&stops, SIGUSR1);
   sigemptyset(&defaults);
   for (int s : {SIGTERM, SIGUSR1, SIGPIPE, SIGINT}) sigaddset(&defaults, s);
-  posix_spawnattr_setsigmask(&attr, &none);  // MPI's threads may block signals; the child must see them
+  posix_spawnattr_setsigmask(&attr, &stops);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   pid_t pid = -1;
@@ -86,7 +94,7 @@ ProcessOutcome run_replica_process(const std::string& base, const std::vector<st
   ::close(beat[1]);
   if (rc != 0) {
     ::close(beat[0]);
-    out.detail = "cannot start " + exe + ": " + std::strerror(rc);
+    out.detail = "cannot start " + exe + " (a replica process): " + std::strerror(rc);
     return out;
   }
 
@@ -108,6 +116,10 @@ ProcessOutcome run_replica_process(const std::string& base, const std::vector<st
     }
     const pid_t w = ::waitpid(pid, &status, WNOHANG);
     if (w == pid) break;
+    if (w < 0 && errno != EINTR) {
+      out.detail = std::string("lost its replica process: ") + std::strerror(errno);
+      return out;
+    }
     if (!forwarded && lab::stop_requested()) {
       ::kill(pid, SIGTERM);
       forwarded = true;
@@ -122,11 +134,14 @@ ProcessOutcome run_replica_process(const std::string& base, const std::vector<st
   out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
   const std::string last = last_line(log);
-  if (killed) {
+  const bool signalled = WIFSIGNALED(status);
+  if (killed && signalled && WTERMSIG(status) == SIGKILL) {
     out.kind = ProcessOutcome::hung;
     out.detail = "hung: no sign of progress for " + num(settings.watchdog_seconds) +
                  " s (the watchdog ended it); last output: \"" + last + "\"; log: " + log;
-  } else if (WIFSIGNALED(status)) {
+  } else if (signalled && forwarded && (WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGUSR1)) {
+    out.kind = ProcessOutcome::interrupted;  // stopped before it could checkpoint: runs again
+  } else if (signalled) {
     const int sig = WTERMSIG(status);
     out.kind = ProcessOutcome::crashed;
     out.detail = "crashed: signal " + std::to_string(sig) + " (" + strsignal(sig) + "); last output: \"" + last +

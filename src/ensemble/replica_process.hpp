@@ -22,6 +22,7 @@ struct ProcessSettings {
 };
 
 struct ProcessOutcome {
+  // not_started: no process (the system refused one); nothing is stored and it runs again.
   enum Kind { stored, not_stored, interrupted, bad_config, crashed, hung, not_started };
   Kind kind = not_started;
   std::string detail;    // why, for the failed ones (a signal, the child's last line)

@@ -36,6 +36,7 @@ enum Ended : long { kNotStored = 0, kStored = 1, kInterrupted = 2 };
 // Runs one replica in its own process (from its checkpoint, if it has one); the process
 // stores it. One that crashed, hung or could not start is stored here as failed, with why.
 Ended execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTask& t, const EnsembleSettings& s) {
+  if (lab::stop_requested()) return kInterrupted;  // handed out just before the stop was seen
   const ProcessOutcome o =
       run_replica_process(plan.study.base, t.overrides, store, t.id, {s.checkpoint_every, s.watchdog_seconds});
   if (!s.quiet && o.kind != ProcessOutcome::interrupted)
@@ -44,7 +45,7 @@ Ended execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTas
                  o.detail.c_str());
   if (o.kind == ProcessOutcome::stored) return kStored;
   if (o.kind == ProcessOutcome::interrupted) return kInterrupted;
-  if (o.kind == ProcessOutcome::not_stored) {
+  if (o.kind == ProcessOutcome::not_stored || o.kind == ProcessOutcome::not_started) {
     std::fprintf(stderr, "liq ensemble: replica %s: cannot store its result in %s: %s\n", t.id.c_str(),
                  store.path(t.id).c_str(), o.detail.c_str());
     return kNotStored;

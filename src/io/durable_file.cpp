@@ -3,6 +3,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <signal.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -37,7 +39,7 @@ Injected injected() {
     const auto colon = s.find(':');
     i.at = std::atol(s.substr(0, colon).c_str());
     const std::string e = colon == std::string::npos ? "EIO" : s.substr(colon + 1);
-    i.err = e == "ENOSPC" ? ENOSPC : EIO;
+    i.err = e == "ENOSPC" ? ENOSPC : e == "KILL" ? -1 : EIO;
     return i;
   }();
   return f;
@@ -48,8 +50,10 @@ std::atomic<long> g_commits{0};
 
 void commit_file(const std::string& tmp, const std::string& path) {
   try {
-    if (const Injected f = injected(); f.at > 0 && ++g_commits == f.at)
+    if (const Injected f = injected(); f.at > 0 && ++g_commits == f.at) {
+      if (f.err < 0) ::kill(::getpid(), SIGKILL);
       throw std::runtime_error(path + ": cannot write: " + std::strerror(f.err) + " (injected by LIQ_FAIL_WRITE)");
+    }
     fsync_path(tmp, O_RDONLY);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
       throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(errno));

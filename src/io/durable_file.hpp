@@ -6,7 +6,9 @@
 // system's reason, removes `tmp` and leaves `path` as it was.
 //
 // Fault injection for tests: with LIQ_FAIL_WRITE=N:ENOSPC (or N:EIO) in the environment the Nth
-// commit of this process fails so, as a disk that fills up or fails at that moment would.
+// commit of this process fails so, as a disk that fills up or fails at that moment would;
+// N:KILL kills the process with SIGKILL in the Nth commit, its new content written but not
+// yet in place (a SIGKILL in the middle of writing a file).
 #include <string>
 
 namespace liq::io {

@@ -49,7 +49,16 @@ Checkpoints::Checkpoints(const CheckpointSettings& settings, const io::ReplicaSp
 }
 
 std::optional<dem::StateArchive> Checkpoints::resume_from() {
-  if (!enabled() || !std::filesystem::exists(s_.path)) return std::nullopt;
+  if (!enabled()) return std::nullopt;
+  // A write cut off by a kill leaves its temporary file (<path>.<pid>.partial): never read.
+  const std::filesystem::path p(s_.path);
+  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  if (std::filesystem::is_directory(dir))
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string(), stem = p.filename().string() + ".";
+      if (name.rfind(stem, 0) == 0 && e.path().extension() == ".partial") std::filesystem::remove(e.path());
+    }
+  if (!std::filesystem::exists(s_.path)) return std::nullopt;
   if (!s_.resume) {
     progress_.info("checkpoint " + s_.path + " exists but is not resumed (no --resume): the replica starts "
                    "from the beginning and replaces it");
@@ -75,11 +84,11 @@ std::optional<dem::StateArchive> Checkpoints::resume_from() {
   return a;
 }
 
-bool Checkpoints::due(double cycle) const {
-  return enabled() && ((s_.every > 0 && cycle >= next_) || stop_requested());
+bool Checkpoints::due(double cycle, bool stopping) const {
+  return enabled() && ((s_.every > 0 && cycle >= next_) || stopping);
 }
 
-void Checkpoints::write(const dem::StateArchive& saved, double cycle) {
+bool Checkpoints::write(const dem::StateArchive& saved, double cycle) {
   const auto t0 = std::chrono::steady_clock::now();
   const double wall = seconds_before_ + std::chrono::duration<double>(t0 - t0_).count();
   if (s_.every > 0) next_ = (std::floor(cycle / s_.every) + 1) * s_.every;
@@ -90,12 +99,13 @@ void Checkpoints::write(const dem::StateArchive& saved, double cycle) {
     progress_.info("warning: the checkpoint at cycle " + fmt("%.3f", cycle) + " could not be written (" + e.what() +
                    "); " + (std::filesystem::exists(s_.path) ? "the one before stays" : "there is none yet") +
                    "; the replica goes on");
-    return;
+    return false;
   }
   last_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   last_bytes_ = std::filesystem::file_size(s_.path);
   progress_.info("checkpoint at cycle " + fmt("%.3f", cycle) + ": " + s_.path + " (" +
                  fmt("%.2f MB", 1e-6 * double(last_bytes_)) + ", " + fmt("%.3f s", last_seconds_) + ")");
+  return true;
 }
 
 void Checkpoints::remove() const {

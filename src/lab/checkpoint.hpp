@@ -28,10 +28,12 @@ class Checkpoints {
   // damaged file is moved aside as <path>.corrupt, with a line saying so).
   std::optional<dem::StateArchive> resume_from();
   double seconds_before() const { return seconds_before_; }  // wall time of the earlier runs
-  // Whether to save now, at the top of the step at `cycle`.
-  bool due(double cycle) const;
-  // Writes the saved state durably and moves the next one on.
-  void write(const dem::StateArchive& saved, double cycle);
+  // Whether to save now, at the top of the step at `cycle` (`stopping`: a stop was requested).
+  bool due(double cycle, bool stopping) const;
+  // Writes the saved state durably and moves the next one on; false (with a warning line) when
+  // it could not be written: the one before stays.
+  bool write(const dem::StateArchive& saved, double cycle);
+  const std::string& path() const { return s_.path; }
   // After the replica's result is stored: the checkpoint is of no more use.
   void remove() const;
   double last_write_seconds() const { return last_seconds_; }

@@ -51,7 +51,7 @@ void run_cyclic(LabContext& c, const TimeScale& ts, Checkpoints& checkpoints, de
   const double bound = c.spec.time_scaling.inertial_bound;
   Snapshots snaps(c.spec.output, sys);
   ServoIntegral integral(ts.modulus, c.servo.settings().alpha, sys.dt(), ts.T1);
-  FluidBoundary fluid(c, S.v0, sys.dt() / (L.frequency * ts.T_sim));
+  FluidBoundary fluid(c, S.v0, sys.dt() / (L.frequency * ts.T_sim), resumed != nullptr);
 
   // Everything the loop carries from one step to the next, saved or restored at its top.
   auto checkpoint = [&](dem::StateArchive& a) {
@@ -100,14 +100,20 @@ void run_cyclic(LabContext& c, const TimeScale& ts, Checkpoints& checkpoints, de
 
   for (;; ++S.step) {
     const double cycle = S.phase / two_pi;
-    if (checkpoints.due(cycle)) {
+    const bool stopping = stop_requested();
+    if (checkpoints.due(cycle, stopping)) {
       const double before = S.seconds_before;
       S.seconds_before = elapsed();  // where a resumed loop's clock starts
       dem::StateArchive saved(dem::StateArchive::Mode::save);
       checkpoint(saved);
       S.seconds_before = before;
-      checkpoints.write(saved, cycle);
-      stop_if_requested("cyclic loading (checkpoint written)");
+      const bool written = checkpoints.write(saved, cycle);
+      if (stopping)
+        throw Interrupted("stopped by " + stop_cause() + " in cyclic loading at cycle " + std::to_string(cycle) +
+                          (written ? ", checkpoint written to " + checkpoints.path()
+                                   : ", its checkpoint could not be written"));
+    } else if (stopping) {
+      throw Interrupted("stopped by " + stop_cause() + " in cyclic loading (no checkpoints: nothing kept)");
     }
     // The physical clock follows the waveform's: phase / (2 pi f) physical seconds, and
     // clock / (f T_sim) of them per simulated second (slowed with the waveform clock).

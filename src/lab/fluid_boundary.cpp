@@ -6,8 +6,9 @@
 
 namespace liq::lab {
 
-FluidBoundary::FluidBoundary(LabContext& c, double volume0, double dt_phys)
+FluidBoundary::FluidBoundary(LabContext& c, double volume0, double dt_phys, bool resumed)
     : c_(c), law_(make_drainage(c.spec.drainage)) {
+  if (resumed) return;
   auto& sys = c.cell.system();
   const double solid = measure::solid_volume(sys, measure::current_contacts(sys));
   c.result.porosity0 = 1.0 - solid / c.cell.volume();

@@ -1,8 +1,8 @@
 #include "lab/replica.hpp"
 
 #include <chrono>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "dem/contact_forces.hpp"
@@ -23,8 +23,9 @@ std::string fmt(const char* format, double x) {
   return buf;
 }
 
-// The stages up to the loading: a specimen prepared, consolidated and sheared, its time scale.
-TimeScale prepare(const io::ReplicaSpec& spec, LabContext& ctx, TriaxialCell& cell) {
+// The stages between the prepared specimen and its loading: consolidation, static shear, the
+// time scale.
+TimeScale stages_before_loading(const io::ReplicaSpec& spec, LabContext& ctx, TriaxialCell& cell) {
   auto& res = ctx.result;
   auto& sys = cell.system();
   res.stage = "consolidation";
@@ -70,6 +71,7 @@ void run(const io::ReplicaSpec& spec, Progress& progress, Checkpoints& checkpoin
   std::unique_ptr<TriaxialCell> cell_owner;
   double d50 = 0;
   if (resumed) {
+    res.stage = "resume from " + checkpoints.path();  // a state that does not fit names the file
     cell_owner = empty_cell(spec.material, spec.specimen);
     cell_owner->system().checkpoint(*resumed);
     checkpoint_result(*resumed, res);
@@ -104,7 +106,7 @@ void run(const io::ReplicaSpec& spec, Progress& progress, Checkpoints& checkpoin
   if (resumed) {
     resumed->value("time_scale", ts);  // the servo's state comes with the stage's (cyclic_loading.cpp)
   } else {
-    ts = prepare(spec, ctx, cell);
+    ts = stages_before_loading(spec, ctx, cell);
   }
 
   if (!dem::lane_path_covers(sys.particle_model()))

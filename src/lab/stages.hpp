@@ -53,8 +53,9 @@ double inertial_number(const LabContext& c, double strain_rate, double p);
 // hold each step, and at the end the fluid's work, stored and drained energy into the result.
 class FluidBoundary {
  public:
-  // dt_phys: the largest physical duration of a step in this stage (s).
-  FluidBoundary(LabContext& c, double volume0, double dt_phys);
+  // dt_phys: the largest physical duration of a step in this stage (s). Resumed from a
+  // checkpoint, the law's state comes from it and its stability was checked at the start.
+  FluidBoundary(LabContext& c, double volume0, double dt_phys, bool resumed = false);
   ~FluidBoundary();
   // The volume to hold over the coming step, from the pore pressure now (Pa); the step's
   // physical duration comes from the engine's physical clock.

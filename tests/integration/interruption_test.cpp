@@ -1,7 +1,7 @@
 // A study under the faults of a cluster (issue 13, acceptance 2-4): stopped by its wall time
 // and by SIGUSR1 (Slurm's warning before the limit), each time resumed; a replica that
 // segfaults, one that aborts and one that hangs (a test-only effect compiled into liq_faults,
-// support/fault_effect.cpp); a disk that is full when the replicas are stored. After each the
+// support/fault_effect.cpp), and the same run again once the faults are gone (--retry-failed); a disk that is full when the replicas are stored. After each the
 // study completes with the uninterrupted summary, or fails with a clear message and loses
 // nothing. The study: the quick replica at sigma_d 25 kPa on 2 packings, 2-cycle limit. Its
 // uninterrupted reference is the disk-full case's resume: the first run stored nothing and left
@@ -82,10 +82,11 @@ long count(const fs::path& dir, const std::string& ending) {
   return n;
 }
 
-void wait_for(const std::function<bool()>& ready, const std::string& what) {
-  const auto t0 = std::chrono::steady_clock::now();
+// Waits until `ready` while the child `pid` runs; fails if it ends first.
+void wait_for(pid_t pid, const std::function<bool()>& ready, const std::string& what) {
   while (!ready()) {
-    ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::minutes(5)) << "waiting for " << what;
+    int status = 0;
+    ASSERT_NE(waitpid(pid, &status, WNOHANG), pid) << "the study ended before " << what;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }
@@ -136,8 +137,8 @@ TEST(Interruption, ADiskFullWhenStoringFailsClearlyAndTheResumeCompletes) {
 TEST(Interruption, WallTimeAndSigusr1StopCleanlyAndResumeGivesTheUninterruptedSummary) {
   const auto& ref = reference();
   const std::string study = write_study("small", kStudy), out = out_path("stopped");
-  // The wall time ends the first run during preparation or early loading.
-  ASSERT_EQ(run(mpirun(study, out, {"--wall-time", "3s", "--checkpoint-every", "0.5"}), out + ".1.log"), 6)
+  // The wall time ends the first run during preparation (a replica takes seconds).
+  ASSERT_EQ(run(mpirun(study, out, {"--wall-time", "1s", "--checkpoint-every", "0.5"}), out + ".1.log"), 6)
       << read_file(out + ".1.log");
   std::string log = read_file(out + ".1.log");
   EXPECT_NE(log.find("stopped by the wall-time limit"), std::string::npos) << log;
@@ -146,13 +147,20 @@ TEST(Interruption, WallTimeAndSigusr1StopCleanlyAndResumeGivesTheUninterruptedSu
 
   // Resumed; SIGUSR1 once a replica has written a checkpoint: it reaches mpirun, which passes it
   // to the ranks, which pass a SIGTERM to their replicas' processes.
+  const auto spawned = fs::file_time_type::clock::now();
   const pid_t pid = spawn(mpirun(study, out, {"--resume", "--checkpoint-every", "0.5"}), out + ".2.log");
-  wait_for([&] { return count(store_of(out), ".checkpoint") > 0; }, "a checkpoint");
+  auto fresh_checkpoints = [&] {  // written by this run
+    long n = 0;
+    for (const auto& e : fs::directory_iterator(store_of(out)))
+      n += e.path().extension() == ".checkpoint" && fs::last_write_time(e.path()) > spawned;
+    return n;
+  };
+  wait_for(pid, [&] { return fs::exists(store_of(out)) && fresh_checkpoints() > 0; }, "a checkpoint");
   kill(pid, SIGUSR1);
   ASSERT_EQ(wait_exit(pid), 6) << read_file(out + ".2.log");
   log = read_file(out + ".2.log");
   EXPECT_NE(log.find("stopped by SIGUSR1"), std::string::npos) << log;
-  EXPECT_GE(count(store_of(out), ".checkpoint"), 1) << "the running replicas checkpointed";
+  EXPECT_GE(fresh_checkpoints(), 1) << "the running replicas checkpointed";
 
   ASSERT_EQ(run(mpirun(study, out, {"--resume", "--checkpoint-every", "0.5"}), out + ".3.log"), 0)
       << read_file(out + ".3.log");
@@ -165,7 +173,7 @@ TEST(Interruption, CrashingAndHangingReplicasFailWithTheirSignalAndTheStudyCompl
       "faults", "packings: 1\nset:\n  loading.cycles: 1\nfactors:\n  material.effects: [\"[]\", "
                 "\"[{effect: fault, kind: 11}]\", \"[{effect: fault, kind: 6}]\", \"[{effect: fault, kind: 0}]\"]\n");
   const std::string out = out_path("faults");
-  ASSERT_EQ(run(mpirun(study, out, {"--watchdog", "3s"}, "liq_faults"), out + ".log"), 0) << read_file(out + ".log");
+  ASSERT_EQ(run(mpirun(study, out, {"--watchdog", "8s"}, "liq_faults"), out + ".log"), 0) << read_file(out + ".log");
   const auto status = strings(out, "replica_table", "status");
   const auto reason = strings(out, "replica_table", "reason");
   ASSERT_EQ(status.size(), 4u);
@@ -173,8 +181,19 @@ TEST(Interruption, CrashingAndHangingReplicasFailWithTheirSignalAndTheStudyCompl
   for (int k = 1; k < 4; ++k) EXPECT_EQ(status[k], "failed");
   EXPECT_NE(reason[1].find("crashed: signal 11 (Segmentation fault)"), std::string::npos) << reason[1];
   EXPECT_NE(reason[2].find("crashed: signal 6 (Aborted)"), std::string::npos) << reason[2];
-  EXPECT_NE(reason[3].find("hung: no sign of progress for 3 s"), std::string::npos) << reason[3];
+  EXPECT_NE(reason[3].find("hung: no sign of progress for 8 s"), std::string::npos) << reason[3];
   EXPECT_NE(reason[1].find(".h5.log"), std::string::npos) << "names the replica's log: " << reason[1];
+
+  // The faults gone: --resume keeps the failed replicas, --resume --retry-failed runs them again.
+  setenv("LIQ_FAULT_OFF", "1", 1);
+  ASSERT_EQ(run(mpirun(study, out, {"--resume", "--watchdog", "8s"}, "liq_faults"), out + ".2.log"), 0);
+  EXPECT_NE(read_file(out + ".2.log").find("4 reused, 0 computed now, 3 failed"), std::string::npos)
+      << read_file(out + ".2.log");
+  ASSERT_EQ(run(mpirun(study, out, {"--resume", "--retry-failed"}, "liq_faults"), out + ".3.log"), 0);
+  unsetenv("LIQ_FAULT_OFF");
+  EXPECT_NE(read_file(out + ".3.log").find("1 reused, 3 computed now, 0 failed"), std::string::npos)
+      << read_file(out + ".3.log");
+  for (const auto& s : strings(out, "replica_table", "status")) EXPECT_EQ(s, "ok");
 }
 
 }  // namespace
