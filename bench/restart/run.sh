@@ -3,18 +3,30 @@
 # and the same replica killed with SIGKILL right after its first checkpoint (cycle 1) and
 # resumed; their result lines and every record must be the same bits. Prints the checkpoint's
 # size and write time and the replica's particles.
-# Usage: bash bench/restart/run.sh [config] [cycle limit]; default configs/table2/1.yaml (the
-# paper-scale cylinder, ~12k spheres, ~3 min per cycle on one core; its density limits take
-# ~35 min once if not cached) and 3 cycles: about 25 min, the two runs side by side on 2 cores.
+# Usage: bash bench/restart/run.sh [config] [cycle limit] [key=value...]; default
+# configs/table2/1.yaml (the paper-scale cylinder, ~12k spheres, ~4 min per cycle on one core;
+# its density limits take ~35 min once if not cached), 3 cycles and a two-way load of 10 kPa
+# without static deviator (table2/1's own load makes today's DEM material flow at cycle 0.63,
+# before a first checkpoint: issue 14): about 25 min, the two runs side by side on 2 cores.
 # CI runs `bash bench/restart/run.sh configs/quick.yaml 3` (600 spheres, a reduced but real run).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 config=${1:-configs/table2/1.yaml}
 cycles=${2:-3}
+shift $(( $# > 2 ? 2 : $# )) || true
+sets=("$@")
+if [ $# -eq 0 ] && [ "$config" == configs/table2/1.yaml ]; then
+  sets=(static_shear.q=0 loading.waveform=two_way_sine loading.amplitude=10e3)
+fi
+set_args=()
+for kv in "${sets[@]}"; do set_args+=(--set "$kv"); done
 out=build/bench-restart/$(basename "$config" .yaml)
 rm -rf "$out"
 mkdir -p "$out"
-run() { exec build/liq run "$config" --set loading.cycles="$cycles" --set output.vtk_dir="$out/vtk_$1" "${@:2}"; }
+run() {
+  exec build/liq run "$config" --set loading.cycles="$cycles" --set output.vtk_dir="$out/vtk_$1" \
+    ${set_args[@]+"${set_args[@]}"} "${@:2}"
+}
 start=$(date +%s)
 run whole -o "$out/whole.h5" --checkpoint-every 0 > "$out/whole.out" 2> "$out/whole.err" &
 whole=$!
@@ -38,7 +50,10 @@ a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
 names = [f"{g}/{k}" for g in ("series", "extrema") for k in a[g]]
 bad = [n for n in names if a[n].shape != b[n].shape or a[n][()].tobytes() != b[n][()].tobytes()]
 rows = len(a["series/cycle"]) + len(a["extrema/cycle"])
-print(f"records: {len(names)} fields x {rows} rows; differing bitwise: {len(bad)} {bad[:5]}")
+timing = ("wall_seconds", "seconds_per_cycle")
+bad += [f"result/{k}" for k, v in a["result"].attrs.items() if k not in timing and
+        np.asarray(v).tobytes() != np.asarray(b["result"].attrs[k]).tobytes()]
+print(f"records: {len(names)} fields x {rows} rows, and /result; differing bitwise: {len(bad)} {bad[:5]}")
 sys.exit(1 if bad else 0)
 PY
 [ "$(tail -1 "$out/whole.out")" == "$(tail -1 "$out/cut2.out")" ] || { echo "result lines differ"; exit 1; }

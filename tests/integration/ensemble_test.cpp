@@ -34,22 +34,11 @@ using namespace test::processes;
 const std::string kLiq = std::string(LIQ_BINARY_DIR) + "/liq";
 
 fs::path work_dir() {
-  static const fs::path d = [] {
-    fs::path p = fs::path(LIQ_BINARY_DIR) / "test-ensemble";
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = fresh_dir("test-ensemble");
   return d;
 }
-
-// A study over the quick replica; `body` holds the factors (and anything else).
 std::string write_study(const std::string& name, const std::string& body) {
-  const fs::path p = work_dir() / (name + ".yaml");
-  std::ofstream f(p);
-  f << "name: " << name << "\nseed: 7\nbase: " << test::config_path("quick.yaml") << "\n"
-    << "cache_dir: " << test::test_cache_dir() << "\n" << body;
-  return p.string();
+  return test::processes::write_study(work_dir(), name, body);
 }
 
 // The common study of these tests: a censored condition (8 kPa cannot liquefy in 2 cycles) and
@@ -67,26 +56,6 @@ std::vector<std::string> mpirun(int ranks, const std::string& study, const std::
   argv.insert(argv.end(), {kLiq, "ensemble", study, "-o", out});
   if (!extra.empty()) argv.push_back(extra);
   return argv;
-}
-
-// The parts of a study file that must not depend on ranks, order or interruptions: the
-// condition and replica tables, every replica's records, and the summaries (run timing and
-// each replica's wall time are the only things left out).
-std::map<std::string, std::string> outcome(const std::string& file) {
-  auto d = datasets(file, {"/conditions", "/replica_table", "/summary"});
-  for (auto& [k, v] : datasets(file, {"/replicas"}))
-    if (k.find("/series/") != std::string::npos || k.find("/extrema/") != std::string::npos) d[k] = v;
-  return d;
-}
-
-void expect_same(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b,
-                 const std::string& what) {
-  ASSERT_EQ(a.size(), b.size()) << what;
-  for (const auto& [k, v] : a) {
-    auto it = b.find(k);
-    ASSERT_NE(it, b.end()) << what << ": " << k;
-    EXPECT_TRUE(it->second == v) << what << ": " << k << " differs";
-  }
 }
 
 std::vector<std::string> strings(const std::string& file, const std::string& group, const std::string& name) {

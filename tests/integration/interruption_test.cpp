@@ -23,21 +23,11 @@ namespace fs = std::filesystem;
 using namespace test::processes;
 
 fs::path work_dir() {
-  static const fs::path d = [] {
-    fs::path p = fs::path(LIQ_BINARY_DIR) / "test-interruption";
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = fresh_dir("test-interruption");
   return d;
 }
-
 std::string write_study(const std::string& name, const std::string& body) {
-  const fs::path p = work_dir() / (name + ".yaml");
-  std::ofstream f(p);
-  f << "name: " << name << "\nseed: 7\nbase: " << test::config_path("quick.yaml") << "\n"
-    << "cache_dir: " << test::test_cache_dir() << "\n" << body;
-  return p.string();
+  return test::processes::write_study(work_dir(), name, body);
 }
 
 const char* kStudy = "packings: 2\nset:\n  loading.cycles: 2\nfactors:\n  loading.amplitude: [25.0e3]\n";
@@ -53,25 +43,6 @@ std::vector<std::string> mpirun(const std::string& study, const std::string& out
 std::string out_path(const std::string& name) { return (work_dir() / (name + ".h5")).string(); }
 fs::path store_of(const std::string& out) { return fs::path(out).replace_extension().string() + ".replicas"; }
 
-// The condition and replica tables, the summaries and every replica's records.
-std::map<std::string, std::string> outcome(const std::string& file) {
-  auto d = datasets(file, {"/conditions", "/replica_table", "/summary"});
-  for (auto& [k, v] : datasets(file, {"/replicas"}))
-    if (k.find("/series/") != std::string::npos || k.find("/extrema/") != std::string::npos) d[k] = v;
-  return d;
-}
-
-void expect_same(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b,
-                 const std::string& what) {
-  ASSERT_GT(a.size(), 10u) << what;
-  ASSERT_EQ(a.size(), b.size()) << what;
-  for (const auto& [k, v] : a) {
-    auto it = b.find(k);
-    ASSERT_NE(it, b.end()) << what << ": " << k;
-    EXPECT_TRUE(it->second == v) << what << ": " << k << " differs";
-  }
-}
-
 long count(const fs::path& dir, const std::string& ending) {
   long n = 0;
   if (fs::exists(dir))
@@ -80,15 +51,6 @@ long count(const fs::path& dir, const std::string& ending) {
       n += s.size() >= ending.size() && s.compare(s.size() - ending.size(), ending.size(), ending) == 0;
     }
   return n;
-}
-
-// Waits until `ready` while the child `pid` runs; fails if it ends first.
-void wait_for(pid_t pid, const std::function<bool()>& ready, const std::string& what) {
-  while (!ready()) {
-    int status = 0;
-    ASSERT_NE(waitpid(pid, &status, WNOHANG), pid) << "the study ended before " << what;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
 }
 
 std::vector<std::string> strings(const std::string& file, const std::string& group, const std::string& name) {

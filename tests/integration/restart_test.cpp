@@ -25,12 +25,7 @@ namespace fs = std::filesystem;
 using namespace test::processes;
 
 fs::path work_dir() {
-  static const fs::path d = [] {
-    fs::path p = fs::path(LIQ_BINARY_DIR) / "test-restart";
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = fresh_dir("test-restart");
   return d;
 }
 
@@ -93,15 +88,6 @@ void expect_same(const Finished& ref, const Finished& f, const std::string& what
 void expect_same_as_reference(const Finished& f, const std::string& what) {
   ASSERT_NE(reference().line.find("N_L=7.00"), std::string::npos) << reference().line;
   expect_same(reference(), f, what);
-}
-
-// Waits until `ready` while the child `pid` runs; fails if it ends first.
-void wait_for(pid_t pid, const std::function<bool()>& ready, const std::string& what) {
-  while (!ready()) {
-    int status = 0;
-    ASSERT_NE(waitpid(pid, &status, WNOHANG), pid) << "the run ended before " << what;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
 }
 
 double checkpoint_cycle(const std::string& path) {

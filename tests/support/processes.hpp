@@ -1,25 +1,48 @@
 #pragma once
 // Running the built commands from a test: children in their own session (so a whole mpirun job
-// can be killed at once, as a node losing power would), their exit codes, and a file's datasets
-// as raw bytes (identical bytes = identical results).
+// can be killed at once, as a node losing power would), their exit codes, a file's datasets as
+// raw bytes (identical bytes = identical results), studies over the quick replica and the
+// parts of a study file that must not depend on ranks, order or interruptions.
 #include <hdf5.h>
 #include <signal.h>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "support/lab_fixtures.hpp"
+
 namespace liq::test::processes {
 namespace fs = std::filesystem;
+
+// A directory of the build tree for one test executable, emptied when it starts.
+inline fs::path fresh_dir(const std::string& name) {
+  fs::path p = fs::path(LIQ_BINARY_DIR) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// A study over the quick replica in `dir`; `body` holds the factors (and anything else).
+inline std::string write_study(const fs::path& dir, const std::string& name, const std::string& body) {
+  const fs::path p = dir / (name + ".yaml");
+  std::ofstream f(p);
+  f << "name: " << name << "\nseed: 7\nbase: " << test::config_path("quick.yaml") << "\n"
+    << "cache_dir: " << test::test_cache_dir() << "\n" << body;
+  return p.string();
+}
 
 inline void allow_root() {
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
@@ -108,6 +131,35 @@ inline std::map<std::string, std::string> datasets(const std::string& file, cons
   }
   H5Fclose(f);
   return out;
+}
+
+// Waits until `ready` while the child `pid` runs; fails if it ends first.
+inline void wait_for(pid_t pid, const std::function<bool()>& ready, const std::string& what) {
+  while (!ready()) {
+    int status = 0;
+    ASSERT_NE(waitpid(pid, &status, WNOHANG), pid) << "the child ended before " << what;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+// The parts of a study file that must not depend on ranks, order or interruptions: the
+// condition and replica tables, every replica's records, and the summaries (run timing and
+// each replica's wall time are the only things left out).
+inline std::map<std::string, std::string> outcome(const std::string& file) {
+  auto d = datasets(file, {"/conditions", "/replica_table", "/summary"});
+  for (auto& [k, v] : datasets(file, {"/replicas"}))
+    if (k.find("/series/") != std::string::npos || k.find("/extrema/") != std::string::npos) d[k] = v;
+  return d;
+}
+
+inline void expect_same(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b,
+                        const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (const auto& [k, v] : a) {
+    auto it = b.find(k);
+    ASSERT_NE(it, b.end()) << what << ": " << k;
+    EXPECT_TRUE(it->second == v) << what << ": " << k << " differs";
+  }
 }
 
 }  // namespace liq::test::processes
