@@ -1,11 +1,12 @@
 // A study under the faults of a cluster (issue 13, acceptance 2-4): stopped by its wall time
-// and by SIGUSR1 (Slurm's warning before the limit), each time resumed; a replica that
-// segfaults, one that aborts and one that hangs (a test-only effect compiled into liq_faults,
-// support/fault_effect.cpp), and the same run again once the faults are gone (--retry-failed); a disk that is full when the replicas are stored. After each the
-// study completes with the uninterrupted summary, or fails with a clear message and loses
-// nothing. The study: the quick replica at sigma_d 25 kPa on 2 packings, 2-cycle limit. Its
-// uninterrupted reference is the disk-full case's resume: the first run stored nothing and left
-// no checkpoint, so the resume computes every replica from the start, uninterrupted.
+// and by SIGUSR1 (Slurm's warning before the limit), each time resumed; replicas that segfault,
+// abort and hang (a test-only effect compiled into liq_faults, support/fault_effect.cpp); one
+// whose fault went away, run again by --retry-failed; a disk that is full when the replicas are
+// stored. After each the study completes with the uninterrupted summary, or fails with a clear
+// message and loses nothing. The study: the quick replica at sigma_d 25 kPa on 1 packing,
+// 2-cycle limit (which rank runs what is the ensemble test's; here each case costs about one
+// replica). Its uninterrupted reference is the disk-full case's resume: the first run stored
+// nothing and left no checkpoint, so the resume computes the replica from the start.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -26,15 +27,16 @@ fs::path work_dir() {
   static const fs::path d = fresh_dir("test-interruption");
   return d;
 }
+// Study seed 3: its first packing prepares in 161k steps (seeds 1-6: 161k-395k), ~6 s a replica.
 std::string write_study(const std::string& name, const std::string& body) {
-  return test::processes::write_study(work_dir(), name, body);
+  return test::processes::write_study(work_dir(), name, body, 3);
 }
 
-const char* kStudy = "packings: 2\nset:\n  loading.cycles: 2\nfactors:\n  loading.amplitude: [25.0e3]\n";
+const char* kStudy = "packings: 1\nset:\n  loading.cycles: 2\nfactors:\n  loading.amplitude: [25.0e3]\n";
 
 std::vector<std::string> mpirun(const std::string& study, const std::string& out, std::vector<std::string> extra,
-                                const std::string& exe = "liq") {
-  std::vector<std::string> argv = {"mpirun", "-np", "2", "--mca", "btl", "self,vader",
+                                const std::string& exe = "liq", int ranks = 2) {
+  std::vector<std::string> argv = {"mpirun", "-np", std::to_string(ranks), "--mca", "btl", "self,vader",
                                    std::string(LIQ_BINARY_DIR) + "/" + exe, "ensemble", study, "-o", out};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return argv;
@@ -76,7 +78,7 @@ const DiskFull& disk_full() {
     r.log = read_file(out + ".1.log");
     r.stored = count(store_of(out), ".h5");
     EXPECT_EQ(run(mpirun(study, out, {"--resume"}), out + ".2.log"), 0) << read_file(out + ".2.log");
-    EXPECT_NE(read_file(out + ".2.log").find("0 reused, 2 computed now"), std::string::npos)
+    EXPECT_NE(read_file(out + ".2.log").find("0 reused, 1 computed now"), std::string::npos)
         << read_file(out + ".2.log");
     r.resumed = outcome(out);
     return r;
@@ -132,30 +134,38 @@ TEST(Interruption, WallTimeAndSigusr1StopCleanlyAndResumeGivesTheUninterruptedSu
 
 TEST(Interruption, CrashingAndHangingReplicasFailWithTheirSignalAndTheStudyCompletes) {
   const std::string study = write_study(
-      "faults", "packings: 1\nset:\n  loading.cycles: 1\nfactors:\n  material.effects: [\"[]\", "
+      "faults", "packings: 1\nset:\n  loading.cycles: 1\nfactors:\n  material.effects: ["
                 "\"[{effect: fault, kind: 11}]\", \"[{effect: fault, kind: 6}]\", \"[{effect: fault, kind: 0}]\"]\n");
   const std::string out = out_path("faults");
   ASSERT_EQ(run(mpirun(study, out, {"--watchdog", "8s"}, "liq_faults"), out + ".log"), 0) << read_file(out + ".log");
   const auto status = strings(out, "replica_table", "status");
   const auto reason = strings(out, "replica_table", "reason");
-  ASSERT_EQ(status.size(), 4u);
-  EXPECT_EQ(status[0], "ok") << reason[0];
-  for (int k = 1; k < 4; ++k) EXPECT_EQ(status[k], "failed");
-  EXPECT_NE(reason[1].find("crashed: signal 11 (Segmentation fault)"), std::string::npos) << reason[1];
-  EXPECT_NE(reason[2].find("crashed: signal 6 (Aborted)"), std::string::npos) << reason[2];
-  EXPECT_NE(reason[3].find("hung: no sign of progress for 8 s"), std::string::npos) << reason[3];
-  EXPECT_NE(reason[1].find(".h5.log"), std::string::npos) << "names the replica's log: " << reason[1];
+  ASSERT_EQ(status.size(), 3u);
+  for (const auto& s : status) EXPECT_EQ(s, "failed");
+  EXPECT_NE(reason[0].find("crashed: signal 11 (Segmentation fault)"), std::string::npos) << reason[0];
+  EXPECT_NE(reason[1].find("crashed: signal 6 (Aborted)"), std::string::npos) << reason[1];
+  EXPECT_NE(reason[2].find("hung: no sign of progress for 8 s"), std::string::npos) << reason[2];
+  EXPECT_NE(reason[0].find(".h5.log"), std::string::npos) << "names the replica's log: " << reason[0];
+  EXPECT_NE(read_file(out + ".log").find("3 failed"), std::string::npos) << "the study completed";
+}
 
-  // The faults gone: --resume keeps the failed replicas, --resume --retry-failed runs them again.
+TEST(Interruption, RetryFailedRunsTheFailedReplicasAgain) {
+  // A segfault that goes away (LIQ_FAULT_OFF): --resume keeps the failed replica, --resume
+  // --retry-failed runs it again, and it finishes.
+  const std::string study = write_study(
+      "retry", "packings: 1\nset:\n  loading.cycles: 1\n  material.effects: \"[{effect: fault, kind: 11}]\"\n");
+  const std::string out = out_path("retry");
+  ASSERT_EQ(run(mpirun(study, out, {}, "liq_faults", 1), out + ".1.log"), 0) << read_file(out + ".1.log");
+  EXPECT_EQ(strings(out, "replica_table", "status")[0], "failed");
   setenv("LIQ_FAULT_OFF", "1", 1);
-  ASSERT_EQ(run(mpirun(study, out, {"--resume", "--watchdog", "8s"}, "liq_faults"), out + ".2.log"), 0);
-  EXPECT_NE(read_file(out + ".2.log").find("4 reused, 0 computed now, 3 failed"), std::string::npos)
+  ASSERT_EQ(run(mpirun(study, out, {"--resume"}, "liq_faults", 1), out + ".2.log"), 0);
+  EXPECT_NE(read_file(out + ".2.log").find("1 reused, 0 computed now, 1 failed"), std::string::npos)
       << read_file(out + ".2.log");
-  ASSERT_EQ(run(mpirun(study, out, {"--resume", "--retry-failed"}, "liq_faults"), out + ".3.log"), 0);
+  ASSERT_EQ(run(mpirun(study, out, {"--resume", "--retry-failed"}, "liq_faults", 1), out + ".3.log"), 0);
   unsetenv("LIQ_FAULT_OFF");
-  EXPECT_NE(read_file(out + ".3.log").find("1 reused, 3 computed now, 0 failed"), std::string::npos)
+  EXPECT_NE(read_file(out + ".3.log").find("0 reused, 1 computed now, 0 failed"), std::string::npos)
       << read_file(out + ".3.log");
-  for (const auto& s : strings(out, "replica_table", "status")) EXPECT_EQ(s, "ok");
+  EXPECT_EQ(strings(out, "replica_table", "status")[0], "ok");
 }
 
 }  // namespace
