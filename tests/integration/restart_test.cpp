@@ -192,7 +192,7 @@ TEST(Restart, SigtermInMidCycleCheckpointsAndResumesToTheSameBitsPastAResultThat
 // The parts the quick replica does not exercise (`long`, ctest label: each variant computes its
 // own density limits once, and the cylinder is the consolidation test's): the pore fluid's
 // drag and lubrication (its own near-pair list) with VTK snapshots on both sides of the cut;
-// partial drainage; Hertz-Mindlin with rolling resistance; rate friction; a cylinder between
+// partial drainage; Hertz-Mindlin; rolling resistance; rate friction; a cylinder between
 // plates. Each is run whole and killed after its first checkpoint and resumed: the same bits.
 struct Variant {
   const char* name;
@@ -214,11 +214,11 @@ TEST(RestartVariants, EachEffectLawAndGeometryResumesToTheSameBits) {
              "output.vtk_cycles=[0.25, 1.0, 1.5]", "output.vtk_dir=" + vtk}),
        "0.5"},
       {"partial_drainage", "quick.yaml", with({"drainage={law: partial, permeability: 6.5e-8}"}), "0.5"},
-      {"hertz_mindlin_rolling", "quick.yaml",
+      {"hertz_mindlin", "quick.yaml",
        with({"material.contact={normal: {law: hertz, G: 3.5e9, nu: 0.25}, tangential: {law: mindlin, G: 3.5e9, "
-             "nu: 0.25, mu: 0.5}, damping: {law: viscous, beta_n: 0.0, beta_s: 0.0}, rolling: {law: rrlinear, "
-             "mu_r: 0.3}}"}),
+             "nu: 0.25, mu: 0.5}, damping: {law: viscous, beta_n: 0.0, beta_s: 0.0}, rolling: {law: none}}"}),
        "0.5"},
+      {"rolling", "quick.yaml", with({"material.contact.rolling={law: rrlinear, mu_r: 0.3}"}), "0.5"},
       {"rate_friction", "quick.yaml",
        with({"material.contact.tangential={law: rate_friction, kappa: 1.0, mu: 0.5, a: 0.02}"}), "0.5"},
       {"cylinder", "table2/1.yaml",
