@@ -50,7 +50,24 @@ set_tests_properties(integration/restart_test PROPERTIES COST 60 ENVIRONMENT "GT
 add_test(NAME integration/restart_variants_long COMMAND integration_restart_test --gtest_filter=RestartVariants.*)
 set_tests_properties(integration/restart_variants_long PROPERTIES LABELS "integration;long" COST 600 TIMEOUT 3600
                      DEPENDS physics/consolidation_cylinder_test)
-set_tests_properties(integration/interruption_test PROPERTIES COST 60)
-# MPI: every ensemble run is `mpirun -np 1..3` of the built liq, started by the test itself.
-set_tests_properties(integration/ensemble_test PROPERTIES COST 500 TIMEOUT 2400 DEPENDS integration/quick_cyclic_test)
-set_tests_properties(integration/study_file_test PROPERTIES COST 200 DEPENDS integration/quick_cyclic_test)
+# The quick material's density limits (~1M steps, ~30 s) are computed once, by the quick run,
+# and cached for every test that prepares a specimen of it (configs quick and monotonic_cu):
+# without the fixture, each of those that -j2 starts beside the quick run would compute them too.
+set_tests_properties(integration/quick_cyclic_test PROPERTIES COST 600 FIXTURES_SETUP quick_limits)
+set_tests_properties(integration/ensemble_test integration/precision_target_test integration/study_file_test
+                     integration/interruption_test integration/restart_test integration/exit_codes_test
+                     integration/monotonic_cu_test physics/consolidation_periodic_test physics/undrained_elastic_test
+                     PROPERTIES FIXTURES_REQUIRED quick_limits)
+# MPI: every ensemble run is `mpirun -np 1..3` of the built liq, started by the test itself. The
+# ensemble tests are three executables (determinism and durability, the precision target,
+# faults), so that -j2 spreads their ~8 CPU-min instead of queuing the suite behind one of them.
+set_tests_properties(integration/ensemble_test PROPERTIES COST 500 TIMEOUT 2400)
+set_tests_properties(integration/precision_target_test PROPERTIES COST 400 TIMEOUT 2400)
+set_tests_properties(integration/study_file_test PROPERTIES COST 200)
+set_tests_properties(integration/interruption_test PROPERTIES COST 150)
+# The rest by their cost, longest first (without a cost they start in name order, and a
+# minute-long test last in the queue runs alone at the end).
+set_tests_properties(physics/energy_ledger_test PROPERTIES COST 110)
+set_tests_properties(physics/energy_conservation_test PROPERTIES COST 100)
+set_tests_properties(physics/drainage_test integration/monotonic_cu_test PROPERTIES COST 65)
+set_tests_properties(physics/consolidation_periodic_test PROPERTIES COST 40)

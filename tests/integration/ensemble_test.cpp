@@ -1,7 +1,8 @@
-// `liq ensemble` under mpirun (issue 4, acceptance 2-6): determinism across rank counts with
-// and without a precision target, common random numbers, SIGKILL and resume, a failing
-// replica, a censored condition. The studies use the quick replica at a 2-cycle limit so each
-// replica costs seconds; they are written into the test's own directory.
+// `liq ensemble` under mpirun (issue 4, acceptance 2-5): determinism across rank counts, common
+// random numbers, SIGKILL and resume, a damaged store, a censored condition. The studies use
+// the quick replica at a 2-cycle limit so each replica costs seconds; they are written into the
+// test's own directory. The precision target is precision_target_test's, a failing replica
+// interruption_test's (separate executables, so ctest runs them beside this one).
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <signal.h>
@@ -21,8 +22,6 @@
 #include <thread>
 
 #include "io/hdf5_file.hpp"
-#include "stats/intervals.hpp"
-#include "stats/two_stage.hpp"
 #include "support/lab_fixtures.hpp"
 #include "support/processes.hpp"
 
@@ -30,8 +29,6 @@ namespace liq {
 namespace {
 namespace fs = std::filesystem;
 using namespace test::processes;
-
-const std::string kLiq = std::string(LIQ_BINARY_DIR) + "/liq";
 
 fs::path work_dir() {
   static const fs::path d = fresh_dir("test-ensemble");
@@ -48,25 +45,6 @@ const char* kStudyBody =
     "set:\n  loading.cycles: 2\n"
     "factors:\n  loading.amplitude: [8.0e3, 45.0e3]\n";
 
-std::vector<std::string> mpirun(int ranks, const std::string& study, const std::string& out,
-                                const std::string& extra = "") {
-  std::vector<std::string> argv = {"mpirun", "-np", std::to_string(ranks)};
-  if (ranks > 2) argv.push_back("--oversubscribe");
-  for (const char* a : {"--mca", "btl", "self,vader"}) argv.push_back(a);  // one node
-  argv.insert(argv.end(), {kLiq, "ensemble", study, "-o", out});
-  if (!extra.empty()) argv.push_back(extra);
-  return argv;
-}
-
-std::vector<std::string> strings(const std::string& file, const std::string& group, const std::string& name) {
-  const io::H5File f = io::H5File::open_read(file);
-  return f.root().open_group(group).read_strings(name);
-}
-std::vector<long> longs(const std::string& file, const std::string& group, const std::string& name) {
-  const io::H5File f = io::H5File::open_read(file);
-  return f.root().open_group(group).read_longs(name);
-}
-
 std::string out_path(const std::string& name) { return (work_dir() / (name + ".h5")).string(); }
 
 // np = 1, 2, 3 of the common study; computed once, used by several tests.
@@ -75,7 +53,7 @@ const std::string& reference(int ranks) {
   if (!done.count(ranks)) {
     const std::string study = write_study("common", kStudyBody);
     const std::string out = out_path("common_np" + std::to_string(ranks));
-    const int rc = run(mpirun(ranks, study, out), out + ".log");
+    const int rc = run(ensemble_argv(ranks, study, out), out + ".log");
     EXPECT_EQ(rc, 0) << read_file(out + ".log");
     done[ranks] = out;
   }
@@ -90,40 +68,6 @@ TEST(Ensemble, SameResultsOnOneTwoAndThreeRanks) {
   // The summary table printed on stdout is the same too.
   const std::string log = read_file(reference(1) + ".log");
   EXPECT_NE(log.find("condition"), std::string::npos) << log;
-}
-
-TEST(Ensemble, SameResultsWithAPrecisionTarget) {
-  // 80 kPa liquefies every pilot within 3 cycles here, with a wide spread: the Stein rule
-  // (pilots of 3, half-width 0.9 on ln N_L) then asks for more than the pilots, up to the cap
-  // of 5. The count must follow from the pilots alone, so every rank count agrees on it.
-  const std::string study = write_study(
-      "precision", "set:\n  loading.cycles: 3\nfactors:\n  loading.amplitude: [80.0e3]\n"
-                   "precision:\n  half_width: 0.9\n  pilot: 3\n  max_replicas: 5\n");
-  std::map<std::string, std::string> first;
-  for (int ranks : {1, 2, 3}) {
-    const std::string out = out_path("precision_np" + std::to_string(ranks));
-    ASSERT_EQ(run(mpirun(ranks, study, out), out + ".log"), 0) << read_file(out + ".log");
-    const auto n = longs(out, "summary/conditions", "n");
-    ASSERT_EQ(n.size(), 1u);
-    const io::H5File file = io::H5File::open_read(out);
-    const auto NL = file.root().open_group("replica_table").read_doubles("N_L");
-    const auto cens = file.root().open_group("replica_table").read_longs("censored");
-    ASSERT_GE(NL.size(), 3u);
-    std::vector<double> lnN;
-    for (int k = 0; k < 3; ++k) {
-      ASSERT_EQ(cens[k], 0) << "pilot " << k << " censored: the study no longer tests stage 2";
-      lnN.push_back(std::log(NL[k]));
-    }
-    const long expected = stats::stein_replicas(stats::sample_sd(lnN), 3, 0.9, 5);
-    EXPECT_EQ(n[0], expected);
-    EXPECT_GT(n[0], 3) << "the second stage ran";
-    RecordProperty("replicas_np" + std::to_string(ranks), std::to_string(n[0]));
-    const auto o = outcome(out);
-    if (first.empty())
-      first = o;
-    else
-      expect_same(first, o, "precision study, np " + std::to_string(ranks));
-  }
 }
 
 TEST(Ensemble, ConditionsShareTheirPackings) {
@@ -168,23 +112,6 @@ TEST(Ensemble, CensoredConditionIsNotReportedAsLiquefied) {
   }
 }
 
-TEST(Ensemble, FailingReplicaIsRecordedAndTheStudyCompletes) {
-  // dt = 1 s is far above the stable step: known only once the specimen exists, so the
-  // replica fails at run time with its reason; the other condition runs normally.
-  const std::string study = write_study(
-      "failing", "packings: 1\nset:\n  loading.cycles: 1\nfactors:\n  timestep.dt: [0.0, 1.0]\n");
-  const std::string out = out_path("failing");
-  ASSERT_EQ(run(mpirun(2, study, out), out + ".log"), 0) << read_file(out + ".log");
-  const auto status = strings(out, "replica_table", "status");
-  const auto reason = strings(out, "replica_table", "reason");
-  ASSERT_EQ(status.size(), 2u);
-  EXPECT_EQ(status[0], "ok");
-  EXPECT_EQ(status[1], "failed");
-  EXPECT_NE(reason[1].find("stable step"), std::string::npos) << reason[1];
-  EXPECT_EQ(longs(out, "summary/conditions", "failed")[1], 1);
-  EXPECT_EQ(longs(out, "summary/conditions", "censored")[1], 0) << "failed is not censored";
-}
-
 struct FileStamp {
   ino_t inode;
   long mtime_ns;
@@ -207,7 +134,8 @@ std::map<std::string, FileStamp> finished_files(const fs::path& store) {
 void run_and_kill(const std::string& study, const std::string& out, std::size_t files, bool at_partial,
                   bool resume) {
   const fs::path store = fs::path(out).replace_extension().string() + ".replicas";
-  const pid_t pid = spawn(mpirun(2, study, out, resume ? "--resume" : ""), out + ".kill.log");
+  const pid_t pid = spawn(ensemble_argv(2, study, out, resume ? std::vector<std::string>{"--resume"} : std::vector<std::string>{}),
+                          out + ".kill.log");
   const auto t0 = std::chrono::steady_clock::now();
   for (;;) {
     bool partial = false;
@@ -248,8 +176,8 @@ TEST(Ensemble, KilledAndResumedGivesTheSameSummaryAndRerunsNothingFinished) {
   }
   ASSERT_LT(before_final.size(), 4u) << "the kills came too late to test anything";
   // Without --resume the finished replicas are protected, not overwritten.
-  EXPECT_EQ(run(mpirun(2, study, out), out + ".refused.log"), 2);
-  ASSERT_EQ(run(mpirun(2, study, out, "--resume"), out + ".log"), 0) << read_file(out + ".log");
+  EXPECT_EQ(run(ensemble_argv(2, study, out), out + ".refused.log"), 2);
+  ASSERT_EQ(run(ensemble_argv(2, study, out, {"--resume"}), out + ".log"), 0) << read_file(out + ".log");
   const auto after = finished_files(store);
   for (const auto& [name, stamp] : before_final) {
     ASSERT_TRUE(after.count(name)) << name << " lost";
@@ -274,11 +202,14 @@ TEST(Ensemble, DamagedStoreFilesAreMovedAsideAndRunAgain) {
   const fs::path store = fs::path(out).replace_extension().string() + ".replicas";
   fs::remove_all(store);
   fs::copy(ref_store, store);
+  ASSERT_EQ(std::distance(fs::directory_iterator(store), fs::directory_iterator()), 4);
+  // The two replicas of the first packing (the cheaper to prepare) are the ones damaged.
+  const auto ids = strings(ref, "replica_table", "id");
+  const auto packing = longs(ref, "replica_table", "packing");
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(store))
-    if (e.path().extension() == ".h5") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  ASSERT_EQ(files.size(), 4u);
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (packing[k] == 0) files.push_back(store / (ids[k] + ".h5"));
+  ASSERT_EQ(files.size(), 2u);
   fs::resize_file(files[0], fs::file_size(files[0]) / 2);
   {
     std::fstream f(files[1], std::ios::binary | std::ios::in | std::ios::out);
@@ -289,7 +220,7 @@ TEST(Ensemble, DamagedStoreFilesAreMovedAsideAndRunAgain) {
     f.seekp(std::streamoff(fs::file_size(files[1]) / 2));
     f.put(char(c ^ 0x10));
   }
-  ASSERT_EQ(run(mpirun(2, study, out, "--resume"), out + ".log"), 0) << read_file(out + ".log");
+  ASSERT_EQ(run(ensemble_argv(2, study, out, {"--resume"}), out + ".log"), 0) << read_file(out + ".log");
   const std::string log = read_file(out + ".log");
   for (int k = 0; k < 2; ++k) {
     EXPECT_TRUE(fs::exists(files[k].string() + ".corrupt")) << files[k];

@@ -1,12 +1,13 @@
 // A study under the faults of a cluster (issue 13, acceptance 2-4): stopped by its wall time
-// and by SIGUSR1 (Slurm's warning before the limit), each time resumed; replicas that segfault,
-// abort and hang (a test-only effect compiled into liq_faults, support/fault_effect.cpp); one
-// whose fault went away, run again by --retry-failed; a disk that is full when the replicas are
-// stored. After each the study completes with the uninterrupted summary, or fails with a clear
-// message and loses nothing. The study: the quick replica at sigma_d 25 kPa on 1 packing,
-// 2-cycle limit (which rank runs what is the ensemble test's; here each case costs about one
-// replica). Its uninterrupted reference is the disk-full case's resume: the first run stored
-// nothing and left no checkpoint, so the resume computes the replica from the start.
+// and by SIGUSR1 (Slurm's warning before the limit), each time resumed; a replica that fails
+// with a reason (an unstable time step); replicas that segfault, abort and hang (a test-only
+// effect compiled into liq_faults, support/fault_effect.cpp); one whose fault went away, run
+// again by --retry-failed; a disk that is full when the replicas are stored. After each the
+// study completes with the uninterrupted summary, or fails with a clear message and loses
+// nothing. The study: the quick replica at sigma_d 25 kPa on 1 packing, 2-cycle limit (which
+// rank runs what is the ensemble test's; here each case costs about one replica). Its
+// uninterrupted reference is the disk-full case's resume: the first run stored nothing and left
+// no checkpoint, so the resume computes the replica from the start.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -34,14 +35,6 @@ std::string write_study(const std::string& name, const std::string& body) {
 
 const char* kStudy = "packings: 1\nset:\n  loading.cycles: 2\nfactors:\n  loading.amplitude: [25.0e3]\n";
 
-std::vector<std::string> mpirun(const std::string& study, const std::string& out, std::vector<std::string> extra,
-                                const std::string& exe = "liq", int ranks = 2) {
-  std::vector<std::string> argv = {"mpirun", "-np", std::to_string(ranks), "--mca", "btl", "self,vader",
-                                   std::string(LIQ_BINARY_DIR) + "/" + exe, "ensemble", study, "-o", out};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return argv;
-}
-
 std::string out_path(const std::string& name) { return (work_dir() / (name + ".h5")).string(); }
 fs::path store_of(const std::string& out) { return fs::path(out).replace_extension().string() + ".replicas"; }
 
@@ -53,10 +46,6 @@ long count(const fs::path& dir, const std::string& ending) {
       n += s.size() >= ending.size() && s.compare(s.size() - ending.size(), ending.size(), ending) == 0;
     }
   return n;
-}
-
-std::vector<std::string> strings(const std::string& file, const std::string& group, const std::string& name) {
-  return io::H5File::open_read(file).root().open_group(group).read_strings(name);
 }
 
 // A full disk when the replicas are stored: every process's first durable write fails (the
@@ -73,11 +62,11 @@ const DiskFull& disk_full() {
     DiskFull r;
     const std::string study = write_study("small", kStudy), out = out_path("diskfull");
     setenv("LIQ_FAIL_WRITE", "1:ENOSPC", 1);
-    r.rc = run(mpirun(study, out, {}), out + ".1.log");
+    r.rc = run(ensemble_argv(2, study, out), out + ".1.log");
     unsetenv("LIQ_FAIL_WRITE");
     r.log = read_file(out + ".1.log");
     r.stored = count(store_of(out), ".h5");
-    EXPECT_EQ(run(mpirun(study, out, {"--resume"}), out + ".2.log"), 0) << read_file(out + ".2.log");
+    EXPECT_EQ(run(ensemble_argv(2, study, out, {"--resume"}), out + ".2.log"), 0) << read_file(out + ".2.log");
     EXPECT_NE(read_file(out + ".2.log").find("0 reused, 1 computed now"), std::string::npos)
         << read_file(out + ".2.log");
     r.resumed = outcome(out);
@@ -102,7 +91,7 @@ TEST(Interruption, WallTimeAndSigusr1StopCleanlyAndResumeGivesTheUninterruptedSu
   const auto& ref = reference();
   const std::string study = write_study("small", kStudy), out = out_path("stopped");
   // The wall time ends the first run during preparation (a replica takes seconds).
-  ASSERT_EQ(run(mpirun(study, out, {"--wall-time", "1s", "--checkpoint-every", "0.5"}), out + ".1.log"), 6)
+  ASSERT_EQ(run(ensemble_argv(2, study, out, {"--wall-time", "1s", "--checkpoint-every", "0.5"}), out + ".1.log"), 6)
       << read_file(out + ".1.log");
   std::string log = read_file(out + ".1.log");
   EXPECT_NE(log.find("stopped by the wall-time limit"), std::string::npos) << log;
@@ -112,7 +101,7 @@ TEST(Interruption, WallTimeAndSigusr1StopCleanlyAndResumeGivesTheUninterruptedSu
   // Resumed; SIGUSR1 once a replica has written a checkpoint: it reaches mpirun, which passes it
   // to the ranks, which pass a SIGTERM to their replicas' processes.
   const auto spawned = fs::file_time_type::clock::now();
-  const pid_t pid = spawn(mpirun(study, out, {"--resume", "--checkpoint-every", "0.5"}), out + ".2.log");
+  const pid_t pid = spawn(ensemble_argv(2, study, out, {"--resume", "--checkpoint-every", "0.5"}), out + ".2.log");
   auto fresh_checkpoints = [&] {  // written by this run
     long n = 0;
     for (const auto& e : fs::directory_iterator(store_of(out)))
@@ -126,7 +115,7 @@ TEST(Interruption, WallTimeAndSigusr1StopCleanlyAndResumeGivesTheUninterruptedSu
   EXPECT_NE(log.find("stopped by SIGUSR1"), std::string::npos) << log;
   EXPECT_GE(fresh_checkpoints(), 1) << "the running replicas checkpointed";
 
-  ASSERT_EQ(run(mpirun(study, out, {"--resume", "--checkpoint-every", "0.5"}), out + ".3.log"), 0)
+  ASSERT_EQ(run(ensemble_argv(2, study, out, {"--resume", "--checkpoint-every", "0.5"}), out + ".3.log"), 0)
       << read_file(out + ".3.log");
   EXPECT_EQ(count(store_of(out), ".checkpoint"), 0) << "finished replicas leave no checkpoint";
   expect_same(ref, outcome(out), "stopped twice and resumed vs uninterrupted");
@@ -137,7 +126,8 @@ TEST(Interruption, CrashingAndHangingReplicasFailWithTheirSignalAndTheStudyCompl
       "faults", "packings: 1\nset:\n  loading.cycles: 1\nfactors:\n  material.effects: ["
                 "\"[{effect: fault, kind: 11}]\", \"[{effect: fault, kind: 6}]\", \"[{effect: fault, kind: 0}]\"]\n");
   const std::string out = out_path("faults");
-  ASSERT_EQ(run(mpirun(study, out, {"--watchdog", "8s"}, "liq_faults"), out + ".log"), 0) << read_file(out + ".log");
+  ASSERT_EQ(run(ensemble_argv(2, study, out, {"--watchdog", "8s"}, "liq_faults"), out + ".log"), 0)
+      << read_file(out + ".log");
   const auto status = strings(out, "replica_table", "status");
   const auto reason = strings(out, "replica_table", "reason");
   ASSERT_EQ(status.size(), 3u);
@@ -149,19 +139,37 @@ TEST(Interruption, CrashingAndHangingReplicasFailWithTheirSignalAndTheStudyCompl
   EXPECT_NE(read_file(out + ".log").find("3 failed"), std::string::npos) << "the study completed";
 }
 
+TEST(Interruption, FailingReplicaIsRecordedAndTheStudyCompletes) {
+  // dt = 1 s is far above the stable step: known only once the specimen exists, so the
+  // replica fails at run time with its reason; the other condition runs normally.
+  const std::string study = write_study(
+      "failing", "packings: 1\nset:\n  loading.cycles: 1\nfactors:\n  timestep.dt: [0.0, 1.0]\n");
+  const std::string out = out_path("failing");
+  ASSERT_EQ(run(ensemble_argv(2, study, out), out + ".log"), 0) << read_file(out + ".log");
+  const auto status = strings(out, "replica_table", "status");
+  const auto reason = strings(out, "replica_table", "reason");
+  ASSERT_EQ(status.size(), 2u);
+  EXPECT_EQ(status[0], "ok");
+  EXPECT_EQ(status[1], "failed");
+  EXPECT_NE(reason[1].find("stable step"), std::string::npos) << reason[1];
+  EXPECT_EQ(longs(out, "summary/conditions", "failed")[1], 1);
+  EXPECT_EQ(longs(out, "summary/conditions", "censored")[1], 0) << "failed is not censored";
+}
+
+
 TEST(Interruption, RetryFailedRunsTheFailedReplicasAgain) {
   // A segfault that goes away (LIQ_FAULT_OFF): --resume keeps the failed replica, --resume
   // --retry-failed runs it again, and it finishes.
   const std::string study = write_study(
       "retry", "packings: 1\nset:\n  loading.cycles: 1\n  material.effects: \"[{effect: fault, kind: 11}]\"\n");
   const std::string out = out_path("retry");
-  ASSERT_EQ(run(mpirun(study, out, {}, "liq_faults", 1), out + ".1.log"), 0) << read_file(out + ".1.log");
+  ASSERT_EQ(run(ensemble_argv(1, study, out, {}, "liq_faults"), out + ".1.log"), 0) << read_file(out + ".1.log");
   EXPECT_EQ(strings(out, "replica_table", "status")[0], "failed");
   setenv("LIQ_FAULT_OFF", "1", 1);
-  ASSERT_EQ(run(mpirun(study, out, {"--resume"}, "liq_faults", 1), out + ".2.log"), 0);
+  ASSERT_EQ(run(ensemble_argv(1, study, out, {"--resume"}, "liq_faults"), out + ".2.log"), 0);
   EXPECT_NE(read_file(out + ".2.log").find("1 reused, 0 computed now, 1 failed"), std::string::npos)
       << read_file(out + ".2.log");
-  ASSERT_EQ(run(mpirun(study, out, {"--resume", "--retry-failed"}, "liq_faults", 1), out + ".3.log"), 0);
+  ASSERT_EQ(run(ensemble_argv(1, study, out, {"--resume", "--retry-failed"}, "liq_faults"), out + ".3.log"), 0);
   unsetenv("LIQ_FAULT_OFF");
   EXPECT_NE(read_file(out + ".3.log").find("0 reused, 1 computed now, 0 failed"), std::string::npos)
       << read_file(out + ".3.log");

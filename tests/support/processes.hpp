@@ -22,6 +22,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/hdf5_file.hpp"
 #include "support/lab_fixtures.hpp"
 
 namespace liq::test::processes {
@@ -42,6 +43,26 @@ inline std::string write_study(const fs::path& dir, const std::string& name, con
   f << "name: " << name << "\nseed: " << seed << "\nbase: " << test::config_path("quick.yaml") << "\n"
     << "cache_dir: " << test::test_cache_dir() << "\n" << body;
   return p.string();
+}
+
+// `mpirun -np ranks <build>/exe ensemble study -o out extra...` on one node.
+inline std::vector<std::string> ensemble_argv(int ranks, const std::string& study, const std::string& out,
+                                              const std::vector<std::string>& extra = {},
+                                              const std::string& exe = "liq") {
+  std::vector<std::string> argv = {"mpirun", "-np", std::to_string(ranks)};
+  if (ranks > 2) argv.push_back("--oversubscribe");
+  for (const char* a : {"--mca", "btl", "self,vader"}) argv.push_back(a);
+  argv.insert(argv.end(), {std::string(LIQ_BINARY_DIR) + "/" + exe, "ensemble", study, "-o", out});
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+// One column of a study file's table (replica_table, summary/conditions).
+inline std::vector<std::string> strings(const std::string& file, const std::string& group, const std::string& name) {
+  return io::H5File::open_read(file).root().open_group(group).read_strings(name);
+}
+inline std::vector<long> longs(const std::string& file, const std::string& group, const std::string& name) {
+  return io::H5File::open_read(file).root().open_group(group).read_longs(name);
 }
 
 inline void allow_root() {
