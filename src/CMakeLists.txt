@@ -30,11 +30,16 @@ file(GLOB LIQ_ENSEMBLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ens
 add_library(liq_ensemble STATIC ${LIQ_ENSEMBLE_SOURCES})
 target_link_libraries(liq_ensemble PUBLIC liq_lab liq_io liq_stats MPI::MPI_CXX Threads::Threads)
 
+# Measured data, their checks, calibration and the loop (DESIGN.md section 6).
+file(GLOB LIQ_LOOP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loop/*.cpp)
+add_library(liq_loop STATIC ${LIQ_LOOP_SOURCES})
+target_link_libraries(liq_loop PUBLIC liq_ensemble liq_io liq_stats)
+
 file(GLOB LIQ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 # OBJECT: the tests link the same commands with a fault-injecting effect (tests/CMakeLists.txt).
 # An executable takes an OBJECT library's objects (the registrars) only when it names it itself.
 add_library(liq_cli OBJECT ${LIQ_CLI_SOURCES})
-target_link_libraries(liq_cli PUBLIC liq_ensemble liq_lab liq_io liq_dem CLI11::CLI11)
+target_link_libraries(liq_cli PUBLIC liq_loop liq_ensemble liq_lab liq_io liq_dem CLI11::CLI11)
 add_executable(liq)
 target_link_libraries(liq PRIVATE liq_cli liq_lab liq_dem)
 set_target_properties(liq PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

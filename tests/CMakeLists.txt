@@ -7,7 +7,7 @@ function(liq_test_dir dir)
   foreach(src ${sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${dir}_${name} ${src})
-    target_link_libraries(${dir}_${name} PRIVATE liq_ensemble liq_lab liq_measure liq_io liq_dem GTest::gtest_main)
+    target_link_libraries(${dir}_${name} PRIVATE liq_loop liq_ensemble liq_lab liq_measure liq_io liq_dem GTest::gtest_main)
     target_include_directories(${dir}_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${dir}_${name} PRIVATE LIQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       LIQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
