@@ -1,7 +1,7 @@
 // `mpirun -np K liq ensemble STUDY.yaml -o study.h5 [--resume]`: a whole study (issue 4), with
 // checkpoints, a wall-time limit and SIGTERM/SIGUSR1 stopping it cleanly (issue 13).
-// Every rank reads the study and builds the same plan; rank 0 schedules, every rank computes;
-// rank 0 assembles the study file from the replica store and prints its summary table.
+// Every rank reads the study and builds the same plan; the run itself is ensemble::run_study;
+// this file is its messages and exit codes.
 #include <mpi.h>
 
 #include <chrono>
@@ -12,10 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/summary_table.hpp"
 #include "ensemble/plan.hpp"
-#include "ensemble/replica_store.hpp"
-#include "ensemble/scheduler.hpp"
-#include "ensemble/study_file.hpp"
-#include "ensemble/summary.hpp"
+#include "ensemble/study_run.hpp"
 #include "io/study_spec.hpp"
 #include "lab/stop_request.hpp"
 
@@ -59,64 +56,40 @@ int run(const EnsembleOptions& o, int rank, int size) {
     if (rank == 0) print_plan(plan);
     return 0;
   }
-  const std::string dir = ensemble::store_dir_for(o.output);
-  long refuse = 0;
-  if (rank == 0) {
-    const ensemble::ReplicaStore probe(dir);
-    const long have = long(probe.finished().size());
-    if (have > 0 && !o.resume) {
+  const ensemble::StudyRun r = ensemble::run_study(
+      plan, {o.output, o.resume, {o.quiet, o.checkpoint_every, o.retry_failed, o.watchdog}}, MPI_COMM_WORLD);
+  using Ended = ensemble::StudyRun::Ended;
+  if (rank != 0) return r.ended == Ended::finished ? 0 : r.ended == Ended::refused ? 2 : r.ended == Ended::stopped ? 6 : 4;
+  switch (r.ended) {
+    case Ended::refused:
       std::fprintf(stderr,
                    "liq ensemble: %s holds %ld finished replicas of an earlier run; pass --resume to keep "
                    "them (finished ids are never rerun) or remove the directory to start over\n",
-                   dir.c_str(), have);
-      refuse = 1;
-    }
-  }
-  MPI_Bcast(&refuse, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  if (refuse) return 2;
-  const ensemble::ReplicaStore store(dir);
-  const ensemble::EnsembleReport report = ensemble::run_ensemble(
-      plan, store, MPI_COMM_WORLD, {o.quiet, o.checkpoint_every, o.retry_failed, o.watchdog});
-  long stopped = report.stopped_by.empty() ? 0 : 1;
-  MPI_Bcast(&stopped, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  if (stopped) {
-    if (rank == 0)
+                   r.store_dir.c_str(), r.held);
+      return 2;
+    case Ended::stopped:
       std::fprintf(stderr,
                    "liq ensemble: stopped by %s: %ld replicas finished now, %ld stopped (with a checkpoint in %s "
                    "if they had reached their cyclic stage); the study is not finished; to continue, run the "
                    "same command with --resume\n",
-                   report.stopped_by.c_str(), report.computed, report.interrupted, dir.c_str());
-    return 6;
+                   r.report.stopped_by.c_str(), r.report.computed, r.report.interrupted, r.store_dir.c_str());
+      return 6;
+    case Ended::not_written:
+      std::fprintf(stderr, "liq ensemble: cannot write %s: %s\n", o.output.c_str(), r.message.c_str());
+      return 4;
+    case Ended::finished:
+      break;
   }
-  if (rank != 0) return 0;
+  std::fprintf(stderr,
+               "wrote %s: %ld replicas in use (%ld distinct: %ld reused, %ld computed now, %ld failed), "
+               "%.1f s on %d ranks\n",
+               o.output.c_str(), r.report.needed, r.report.distinct, r.report.reused, r.report.computed,
+               r.report.failed, r.report.wall_seconds, size);
   try {
-    const auto in_use = ensemble::replicas_in_use(plan, store);
-    std::vector<std::vector<lab::ReplicaResult>> results(in_use.size());
-    std::vector<std::vector<std::string>> ids(in_use.size());
-    for (std::size_t c = 0; c < in_use.size(); ++c)
-      for (long t : in_use[c]) {
-        const std::string& id = plan.tasks[t].id;
-        lab::ReplicaResult r;
-        if (store.has(id)) {
-          r = store.get(id);
-        } else {
-          r.status = "failed";
-          r.reason = "result could not be stored";
-        }
-        results[c].push_back(std::move(r));
-        ids[c].push_back(id);
-      }
-    const ensemble::StudySummary summary = ensemble::summarize(plan, results, ids);
-    ensemble::write_study_file(o.output, plan, store, in_use, results, summary, report, size);
-    std::fprintf(stderr,
-                 "wrote %s: %ld replicas in use (%ld distinct: %ld reused, %ld computed now, %ld failed), "
-                 "%.1f s on %d ranks\n",
-                 o.output.c_str(), report.needed, report.distinct, report.reused, report.computed, report.failed,
-                 report.wall_seconds, size);
     std::fputs(summary_table(o.output, false).c_str(), stdout);
     std::fflush(stdout);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "liq ensemble: cannot write %s: %s\n", o.output.c_str(), e.what());
+    std::fprintf(stderr, "liq ensemble: cannot read back %s: %s\n", o.output.c_str(), e.what());
     return 4;
   }
   return 0;
