@@ -5,7 +5,7 @@
 #include <sstream>
 #include <vector>
 
-#include "io/hdf5_file.hpp"
+#include "ensemble/study_reader.hpp"
 
 namespace liq::cli {
 namespace {
@@ -32,29 +32,8 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 std::string summary_table(const std::string& path, bool csv) {
-  const io::H5File file = io::H5File::open_read(path);
-  const io::H5Group root = file.root();
-  const io::H5Group cond = root.open_group("conditions");
-  const io::H5Group values = cond.open_group("values");
-  const io::H5Group s = root.open_group("summary").open_group("conditions");
-  const auto n = s.read_longs("n"), liq = s.read_longs("liquefied"), cens = s.read_longs("censored"),
-             failed = s.read_longs("failed"), limit = s.read_longs("cycle_limit"),
-             flow = s.read_longs("flow_first_load");
-  const auto method = s.read_strings("method");
-  auto col = [&](const std::string& name) { return s.read_doubles(name); };
-  const auto NL = col("N_L"), NLlo = col("N_L_lo"), NLhi = col("N_L_hi");
-  const auto ru = col("ru_peak");
-  const auto crr = col("CRR15"), crrlo = col("CRR15_lo"), crrhi = col("CRR15_hi");
-  const auto b = col("b"), blo = col("b_lo"), bhi = col("b_hi");
-  const auto curve = s.read_longs("curve");
-  std::vector<long> extrapolated;
-  const io::H5Group curves = root.open_group("summary").open_group("curves");
-  if (curves.has("CRR15_extrapolated")) extrapolated = curves.read_longs("CRR15_extrapolated");
-
-  std::vector<std::string> keys = values.children();
-  std::vector<std::vector<std::string>> vals;
-  for (const auto& k : keys) vals.push_back(values.read_strings(k));
-
+  const ensemble::StudyRecord st = ensemble::read_study_file(path);
+  const auto& keys = st.value_keys;
   std::ostringstream out;
   if (csv) {  // one number per column, empty where there is none
     auto num = [](double x) { return std::isfinite(x) ? g(x, "%.6g") : std::string(); };
@@ -62,14 +41,15 @@ std::string summary_table(const std::string& path, bool csv) {
     for (const auto& k : keys) out << "," << csv_field(k);
     out << ",n,liquefied,censored,failed,flow_first_load,N_L,N_L_lo,N_L_hi,estimate,ru_peak,CRR15,CRR15_lo,CRR15_hi,"
            "CRR15_extrapolated,b,b_lo,b_hi\n";
-    for (std::size_t c = 0; c < n.size(); ++c) {
-      const bool extra = curve[c] >= 0 && curve[c] < long(extrapolated.size()) && extrapolated[curve[c]];
+    for (std::size_t c = 0; c < st.conditions.size(); ++c) {
+      const ensemble::ConditionRecord& r = st.conditions[c];
       out << c + 1;
-      for (const auto& v : vals) out << "," << csv_field(v[c]);
-      out << "," << n[c] << "," << liq[c] << "," << cens[c] << "," << failed[c] << "," << flow[c] << "," << num(NL[c]) << ","
-          << num(NLlo[c]) << "," << num(NLhi[c]) << "," << method[c] << "," << num(ru[c]) << "," << num(crr[c])
-          << "," << num(crrlo[c]) << "," << num(crrhi[c]) << "," << (curve[c] >= 0 ? (extra ? "1" : "0") : "")
-          << "," << num(b[c]) << "," << num(blo[c]) << "," << num(bhi[c]) << "\n";
+      for (const auto& v : r.values) out << "," << csv_field(v.second);
+      out << "," << r.n << "," << r.liquefied << "," << r.censored << "," << r.failed << "," << r.flow_first_load << ","
+          << num(r.N_L) << "," << num(r.N_L_lo) << "," << num(r.N_L_hi) << "," << r.method << "," << num(r.ru_peak)
+          << "," << num(r.CRR15) << "," << num(r.CRR15_lo) << "," << num(r.CRR15_hi) << ","
+          << (r.curve >= 0 ? (r.CRR15_extrapolated ? "1" : "0") : "") << "," << num(r.b) << "," << num(r.b_lo) << ","
+          << num(r.b_hi) << "\n";
     }
     return out.str();
   }
@@ -79,30 +59,25 @@ std::string summary_table(const std::string& path, bool csv) {
   for (const char* h : {"n", "liquefied", "censored", "failed", "flow", "N_L [95% CI]", "estimate", "ru_peak",
                         "CRR15 [95% CI]", "b [95% CI]"})
     rows[0].push_back(h);
-  for (std::size_t c = 0; c < n.size(); ++c) {
+  for (std::size_t c = 0; c < st.conditions.size(); ++c) {
+    const ensemble::ConditionRecord& x = st.conditions[c];
     std::vector<std::string> r = {std::to_string(c + 1)};
-    for (const auto& v : vals) r.push_back(v[c]);
-    r.push_back(std::to_string(n[c]));
-    r.push_back(std::to_string(liq[c]));
-    r.push_back(std::to_string(cens[c]));
-    r.push_back(std::to_string(failed[c]));
-    r.push_back(std::to_string(flow[c]));
-    if (method[c] == "order_statistics" && std::isnan(NL[c]) && 2 * cens[c] > liq[c] + cens[c])  // median above the limit
-      r.push_back("> " + std::to_string(limit[c]) + " [" + g(NLlo[c]) + ", " + g(NLhi[c]) + "]");
+    for (const auto& v : x.values) r.push_back(v.second);
+    for (long k : {x.n, x.liquefied, x.censored, x.failed, x.flow_first_load}) r.push_back(std::to_string(k));
+    if (x.method == "order_statistics" && std::isnan(x.N_L) && 2 * x.censored > x.liquefied + x.censored)
+      r.push_back("> " + std::to_string(x.cycle_limit) + " [" + g(x.N_L_lo) + ", " + g(x.N_L_hi) + "]");  // median above the limit
     else
-      r.push_back(interval(NL[c], NLlo[c], NLhi[c]));
-    r.push_back(method[c]);
-    r.push_back(g(ru[c]));
-    std::string cr = interval(crr[c], crrlo[c], crrhi[c]);
-    if (curve[c] >= 0 && curve[c] < long(extrapolated.size()) && extrapolated[curve[c]]) cr += " (extrapolated)";
-    r.push_back(cr);
-    r.push_back(interval(b[c], blo[c], bhi[c]));
+      r.push_back(interval(x.N_L, x.N_L_lo, x.N_L_hi));
+    r.push_back(x.method);
+    r.push_back(g(x.ru_peak));
+    r.push_back(interval(x.CRR15, x.CRR15_lo, x.CRR15_hi) + (x.CRR15_extrapolated ? " (extrapolated)" : ""));
+    r.push_back(interval(x.b, x.b_lo, x.b_hi));
     rows.push_back(r);
   }
   std::vector<std::size_t> w(rows[0].size(), 0);
   for (const auto& r : rows)
     for (std::size_t j = 0; j < r.size(); ++j) w[j] = std::max(w[j], r[j].size());
-  out << root.attr_text("name") << ": " << n.size() << " conditions (N_L: cycles to liquefaction; "
+  out << st.name << ": " << st.conditions.size() << " conditions (N_L: cycles to liquefaction; "
       << "t = geometric mean, censored_profile = censored log-normal, order_statistics = sample median "
       << "with its distribution-free interval (> limit: more than half censored; - : half censored); "
       << "flow: liquefied before the first load reversal, kept out of N_L)\n";
