@@ -115,16 +115,19 @@ StudyPlan make_plan(const io::StudySpec& s) {
   plan.per_condition = s.precision.enabled ? s.precision.max_replicas : s.packings;
   plan.first_stage = s.precision.enabled ? s.precision.pilot : s.packings;
   for (Condition& c : plan.conditions) {
+    // The packing seeds hash the condition's generation inputs: one resolution per condition.
+    const io::ReplicaSpec unseeded = resolve(s, c.overrides, s.file, "condition " + std::to_string(c.index + 1));
+    const std::string generation = generation_inputs(unseeded);
     for (long p = 0; p < plan.per_condition; ++p) {
       ReplicaTask t;
       t.index = long(plan.tasks.size());
       t.condition = c.index;
       t.packing = p;
-      const io::ReplicaSpec unseeded = resolve(s, c.overrides, s.file, "condition " + std::to_string(c.index + 1));
-      t.seed = packing_seed(s.seed, p, generation_inputs(unseeded));
+      t.seed = packing_seed(s.seed, p, generation);
       t.overrides = c.overrides;
       t.overrides.push_back("specimen.seed=" + std::to_string(t.seed));
-      const io::ReplicaSpec spec = resolve(s, t.overrides, s.file, "condition " + std::to_string(c.index + 1));
+      t.spec = resolve(s, t.overrides, s.file, "condition " + std::to_string(c.index + 1));
+      const io::ReplicaSpec& spec = t.spec;
       t.id = replica_id(spec);
       t.expected_cost = expected_cost(spec);
       if (p == 0) {

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/replica_spec.hpp"
 #include "io/study_spec.hpp"
 
 namespace liq::ensemble {
@@ -31,6 +32,7 @@ struct ReplicaTask {
   std::uint64_t seed = 0;
   std::vector<std::string> overrides;  // the condition's, then specimen.seed
   double expected_cost = 1;            // relative: particles x expected cycles
+  io::ReplicaSpec spec;                // resolved once, here (its replica process resolves it again)
 };
 
 struct StudyPlan {

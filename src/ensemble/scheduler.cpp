@@ -50,19 +50,13 @@ Ended execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTas
                  store.path(t.id).c_str(), o.detail.c_str());
     return kNotStored;
   }
-  io::ReplicaSpec spec;
   lab::ReplicaResult r;
   r.status = "failed";
   r.stage = o.kind == ProcessOutcome::bad_config ? "configuration" : "process";
   r.reason = o.detail;
   r.wall_seconds = o.seconds;
   try {
-    spec = io::read_replica_spec(plan.study.base, t.overrides);
-  } catch (const std::exception& e) {  // the plan resolved it once; the files may have changed
-    r.reason = e.what();
-  }
-  try {
-    store.put(t.id, spec, r);
+    store.put(t.id, t.spec, r);
     return kStored;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "liq ensemble: replica %s: cannot store its result in %s: %s\n", t.id.c_str(),
