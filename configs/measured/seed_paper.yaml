@@ -1,7 +1,10 @@
 # The seed paper's numbers, exactly as published: Tables 1-5, the counts of section 4.1 and the
 # claims the text makes about them (../shared/seed/000_2c40f7b39448fe6a.txt; schema: README.md,
-# "Measured data sets"). Where the paper contradicts itself, both versions are here; nothing is
-# corrected or chosen. `liq data check configs/measured/seed_paper.yaml` lists what disagrees.
+# "Measured data sets"). Where the paper contradicts itself, both versions are here; no number is
+# corrected. Where an entry needs a reading of the text (whose count a number is, which plan row
+# it belongs to, a condition taken from another section), its note says so, and the checks name
+# such conditions as this set's reading. `liq data check configs/measured/seed_paper.yaml` lists
+# what disagrees.
 # Every number: {value (or min and max), unit, provenance, source: lab | model}; a number
 # without provenance or source takes its entry's.
 name: seed_paper
@@ -81,7 +84,7 @@ plan:  # Table 2, the dynamic triaxial test plan ("Axial Load 100 + 30": sigma3c
       q_s: {value: 0, unit: kPa}  # "Axial Load 100": no static deviator
       f: {value: 1, unit: Hz}
       sigma_d: {value: 60, unit: kPa}
-      waveform: two_way_sine  # section 3.4: "60 kPa bidirectional waves"
+      waveform: two_way_sine  # section 3.4 (a simulation section): "60 kPa bidirectional waves"
 
 tests:
   # Monotonic CU tests: Table 3 (lab column and simulated column), section 3.5.
@@ -92,7 +95,8 @@ tests:
     conditions:
       sigma3c: {value: 100, unit: kPa,
                 provenance: "section 2.2.1 (the study's confining pressure; Table 3 does not state its test's)"}
-      Dr: {value: 30, unit: "%", provenance: "section 2.3"}
+      Dr: {value: 30, unit: "%", provenance: "section 2.3",
+           note: "section 2.3 describes the specimens of the cyclic tests; the CU test's density is not stated"}
       drainage: undrained  # section 3.5: consolidated undrained (CU) triaxial compression
       specimen: cylinder
       diameter: {value: 70, unit: mm, provenance: "section 2.3"}
@@ -107,8 +111,10 @@ tests:
     source: model
     provenance: "Table 3, Simulated Value"
     conditions:
-      sigma3c: {value: 100, unit: kPa, provenance: "section 3.4 (target confining pressure 100-200 kPa)"}
+      sigma3c: {value: 100, unit: kPa, provenance: "section 3.4 (target confining pressure 100-200 kPa)",
+                note: "the low end of section 3.4's range, the study's confining pressure"}
       drainage: undrained  # section 3.2, constant volume
+      volume: constant
       specimen: cylinder
       diameter: {value: 70, unit: mm, provenance: "section 3.4"}
       height: {value: 140, unit: mm, provenance: "section 3.4"}
@@ -128,10 +134,10 @@ tests:
     test: cyclic
     source: lab
     provenance: "Table 5, row 1, Experimental"
-    conditions: &t5_row1
+    conditions:
       sigma_d: {value: 10, unit: kPa, provenance: "Table 5, row 1 label"}
       f: {value: 0.5, unit: Hz, provenance: "Table 5, row 1 label"}
-      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3"}
+      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3 (Table 5 gives none)"}
       sigma3c: {value: 100, unit: kPa, provenance: "section 2.2.1"}
       waveform: biased_sine
     outcomes:
@@ -142,7 +148,13 @@ tests:
     test: cyclic
     source: model
     provenance: "Table 5, row 1, Simulated"
-    conditions: *t5_row1
+    conditions:
+      sigma_d: {value: 10, unit: kPa, provenance: "Table 5, row 1 label"}
+      f: {value: 0.5, unit: Hz, provenance: "Table 5, row 1 label"}
+      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3 (Table 5 gives none)"}
+      sigma3c: {value: 100, unit: kPa, provenance: "section 2.2.1"}
+      waveform: biased_sine
+      volume: constant  # section 3.2: the constant-volume method
     outcomes:
       N_L: {value: 65, unit: cycles}
       ru_peak: {value: 0.95, unit: "-"}
@@ -151,10 +163,10 @@ tests:
     test: cyclic
     source: lab
     provenance: "Table 5, row 2, Experimental"
-    conditions: &t5_row2
+    conditions:
       sigma_d: {value: 20, unit: kPa, provenance: "Table 5, row 2 label"}
       f: {value: 0.5, unit: Hz, provenance: "Table 5, row 2 label"}
-      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3"}
+      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3 (Table 5 gives none)"}
       sigma3c: {value: 100, unit: kPa, provenance: "section 2.2.1"}
       waveform: biased_sine
     outcomes:
@@ -165,7 +177,13 @@ tests:
     test: cyclic
     source: model
     provenance: "Table 5, row 2, Simulated"
-    conditions: *t5_row2
+    conditions:
+      sigma_d: {value: 20, unit: kPa, provenance: "Table 5, row 2 label"}
+      f: {value: 0.5, unit: Hz, provenance: "Table 5, row 2 label"}
+      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3 (Table 5 gives none)"}
+      sigma3c: {value: 100, unit: kPa, provenance: "section 2.2.1"}
+      waveform: biased_sine
+      volume: constant  # section 3.2: the constant-volume method
     outcomes:
       N_L: {value: 92, unit: cycles}
       ru_peak: {value: 0.97, unit: "-"}
@@ -174,10 +192,10 @@ tests:
     test: cyclic
     source: lab
     provenance: "Table 5, row 3, Experimental"
-    conditions: &t5_row3
+    conditions:
       sigma_d: {value: 20, unit: kPa, provenance: "Table 5, row 3 label"}
       f: {value: 0.5, unit: Hz, provenance: "Table 5, row 3 label"}
-      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3"}
+      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3 (Table 5 gives none)"}
       sigma3c: {value: 100, unit: kPa, provenance: "section 2.2.1"}
       waveform: biased_sine
     outcomes:
@@ -188,7 +206,13 @@ tests:
     test: cyclic
     source: model
     provenance: "Table 5, row 3, Simulated"
-    conditions: *t5_row3
+    conditions:
+      sigma_d: {value: 20, unit: kPa, provenance: "Table 5, row 3 label"}
+      f: {value: 0.5, unit: Hz, provenance: "Table 5, row 3 label"}
+      q_s: {value: 30, unit: kPa, provenance: "sections 2.2.3 and 2.3 (Table 5 gives none)"}
+      sigma3c: {value: 100, unit: kPa, provenance: "section 2.2.1"}
+      waveform: biased_sine
+      volume: constant  # section 3.2: the constant-volume method
     outcomes:
       N_L: {value: 185, unit: cycles}
       ru_peak: {value: 0.94, unit: "-"}
@@ -198,10 +222,10 @@ tests:
     source: lab
     provenance: "Table 5, row 4, Experimental"
     plan_row: 6  # the plan's only seismic row; Table 5 gives no frequency
-    conditions: &t5_row4
+    conditions:
       sigma_d: {value: 60, unit: kPa, provenance: "Table 5, row 4 label"}
     outcomes:
-      N_L: {value: 13, unit: cycles}
+      N_L: {value: 13, unit: cycles, note: "plan row 6 (1 Hz, two-way) is this set's reading of 'Seismic load'"}
       ru_peak: {value: 1.02, unit: "-"}
   - id: t5_model_4
     label: "Seismic load (σd = 60 kPa)"
@@ -209,17 +233,21 @@ tests:
     source: model
     provenance: "Table 5, row 4, Simulated"
     plan_row: 6
-    conditions: *t5_row4
+    conditions:
+      sigma_d: {value: 60, unit: kPa, provenance: "Table 5, row 4 label"}
+      volume: constant
     outcomes:
       N_L: {value: 11, unit: cycles}
       ru_peak: {value: 0.99, unit: "-"}
 
-  # Section 4.1, the model's counts: "When the amplitude of dynamic stress is 10 kPa, 15 kPa,
-  # 20 kPa, and 60 kPa, the sample needs to be vibrated 65, 170, 103, and 13 times"; "When the
-  # loading frequency is 0.5 Hz, 1.0 Hz, and 2.5 Hz, the sample reaches liquefaction failure after
-  # 59, 170, and 425 vibrations". The text names one condition each; the others are the plan row
-  # of Table 2's amplitude series (rows 1-3, 1 Hz), its seismic row 6, and its frequency series
-  # (rows 4, 2, 5 at sigma_d 15 kPa).
+  # Section 4.1's counts: "When the amplitude of dynamic stress is 10 kPa, 15 kPa, 20 kPa, and
+  # 60 kPa, the sample needs to be vibrated 65, 170, 103, and 13 times"; "When the loading
+  # frequency is 0.5 Hz, 1.0 Hz, and 2.5 Hz, the sample reaches liquefaction failure after 59, 170,
+  # and 425 vibrations". Two readings here, each in the entries' notes: (1) they are the model's
+  # (the paragraph speaks of "the numerical samples"; 59, 103, 170 and 13 are Table 5's lab
+  # counts); (2) the text names one condition each; the others are the plan row of Table 2's
+  # amplitude series (rows 1-3, 1 Hz), its seismic row 6, and its frequency series (rows 4, 2, 5
+  # at sigma_d 15 kPa).
   - id: s41_sd10
     label: "sigma_d 10 kPa (section 4.1)"
     test: cyclic
@@ -227,7 +255,8 @@ tests:
     provenance: "section 4.1, amplitude series"
     plan_row: 1
     outcomes:
-      N_L: {value: 65, unit: cycles}
+      N_L: {value: 65, unit: cycles,
+            note: "source model and plan row 1 (1 Hz) are this set's reading: the text gives sigma_d 10 kPa only"}
       du_instant: {value: 9.25, unit: kPa,
                    note: "'instantaneous pore pressures of 9.25 kPa, 9.27 kPa, and 9.30 kPa, respectively' from q_s; the text does not say of which three specimens: taken as the amplitude series"}
   - id: s41_sd15
@@ -237,8 +266,8 @@ tests:
     provenance: "section 4.1, amplitude series"
     plan_row: 2
     outcomes:
-      N_L: {value: 170, unit: cycles}
-      du_instant: {value: 9.27, unit: kPa}
+      N_L: {value: 170, unit: cycles, note: "source and plan row are this set's reading (see s41_sd10)"}
+      du_instant: {value: 9.27, unit: kPa, note: "taken as the amplitude series (see s41_sd10)"}
   - id: s41_sd20
     label: "sigma_d 20 kPa (section 4.1)"
     test: cyclic
@@ -246,8 +275,8 @@ tests:
     provenance: "section 4.1, amplitude series"
     plan_row: 3
     outcomes:
-      N_L: {value: 103, unit: cycles}
-      du_instant: {value: 9.30, unit: kPa}
+      N_L: {value: 103, unit: cycles, note: "source and plan row are this set's reading (see s41_sd10)"}
+      du_instant: {value: 9.30, unit: kPa, note: "taken as the amplitude series (see s41_sd10)"}
   - id: s41_sd60
     label: "sigma_d 60 kPa (section 4.1)"
     test: cyclic
@@ -255,7 +284,7 @@ tests:
     provenance: "section 4.1, amplitude series"
     plan_row: 6
     outcomes:
-      N_L: {value: 13, unit: cycles}
+      N_L: {value: 13, unit: cycles, note: "source and plan row are this set's reading (see s41_sd10)"}
   - id: s41_f05
     label: "f 0.5 Hz (section 4.1)"
     test: cyclic
@@ -263,7 +292,8 @@ tests:
     provenance: "section 4.1, frequency series"
     plan_row: 4
     outcomes:
-      N_L: {value: 59, unit: cycles}
+      N_L: {value: 59, unit: cycles,
+            note: "source model and plan row 4 (sigma_d 15 kPa) are this set's reading: the text gives f only"}
   - id: s41_f1
     label: "f 1.0 Hz (section 4.1)"
     test: cyclic
@@ -271,7 +301,8 @@ tests:
     provenance: "section 4.1, frequency series"
     plan_row: 2
     outcomes:
-      N_L: {value: 170, unit: cycles}
+      N_L: {value: 170, unit: cycles,
+            note: "source model and plan row 2 (sigma_d 15 kPa) are this set's reading: the text gives f only"}
   - id: s41_f25
     label: "f 2.5 Hz (section 4.1)"
     test: cyclic
@@ -279,7 +310,8 @@ tests:
     provenance: "section 4.1, frequency series"
     plan_row: 5
     outcomes:
-      N_L: {value: 425, unit: cycles}
+      N_L: {value: 425, unit: cycles,
+            note: "source model and plan row 5 (sigma_d 15 kPa) are this set's reading: the text gives f only"}
 
   # The conclusions' summary of the model's fabric over its cyclic runs.
   - id: model_fabric
@@ -332,6 +364,7 @@ claims:  # what the text says about its own numbers
   - claim: max
     text: "Pore pressure, Simulated Value 1.0"
     provenance: "Table 3, Pore pressure"
+    note: "Table 3's pore pressure row taken as the peak ru of the cyclic tests, the only pore pressure ratios the paper gives"
     source: model
     quantity: ru_peak
     tests: [t5_model_1, t5_model_2, t5_model_3, t5_model_4]
@@ -339,6 +372,7 @@ claims:  # what the text says about its own numbers
   - claim: mean_relative_difference
     text: "Pore pressure, Relative Error (%) 0"
     provenance: "Table 3, Pore pressure"
+    note: "taken as the model's peak ru against the lab's over Table 5's rows (Table 3's own 1.0 and 1.0 give 0 % trivially)"
     quantity: ru_peak
     pairs: [[t5_model_1, t5_lab_1], [t5_model_2, t5_lab_2], [t5_model_3, t5_lab_3], [t5_model_4, t5_lab_4]]
     value: {value: 0, unit: "%"}
@@ -394,6 +428,7 @@ claims:  # what the text says about its own numbers
   - claim: trend
     text: "The simulation results are consistent with the laws obtained from indoor experiments"
     provenance: "section 4.1"
+    note: "the laws taken as those of the text before it (N_L falls as sigma_d rises), on Table 5's lab rows"
     source: lab
     quantity: N_L
     with: sigma_d
@@ -435,3 +470,24 @@ claims:  # what the text says about its own numbers
     condition: sigma_d
     min: {value: 10, unit: kPa}
     max: {value: 200, unit: kPa}
+  - claim: trend
+    text: "the higher the amplitude or frequency of dynamic stress, the faster the accumulation rate of overpressure"
+    provenance: "section 4.1"
+    note: "a faster accumulation taken as fewer cycles to liquefaction"
+    quantity: N_L
+    with: f
+    direction: decreasing
+    tests: [s41_f05, s41_f1, s41_f25]
+  - claim: relative_difference
+    text: "The linear contact model neglects moment transfer, leading to an 18% reduction in skeleton stiffness"
+    provenance: "section 5"
+    note: "the skeleton stiffness taken as Table 3's initial modulus, the only stiffness the paper reports"
+    quantity: initial_modulus
+    of: cu_model
+    against: cu_lab
+    value: {value: -18, unit: "%"}
+  - claim: porosity_trend
+    text: "the porosity inside the sample gradually decreases, indicating that the sample becomes denser under cyclic loading"
+    provenance: "section 4.3 (and section 5, Conclusions (1) and (3))"
+    direction: decreasing
+    tests: [t5_model_1, t5_model_2, t5_model_3]

@@ -1,6 +1,7 @@
 // `liq data check M.yaml` (issue 14): validates a measured data set against its schema (errors
 // name file, line and key; exit 2) and lists what its numbers say about each other: the
-// inconsistencies first, then what holds only within its rounding, then the claims that hold.
+// inconsistencies first, then what is implausible, what is not stated, what holds only within
+// its rounding, and the claims that hold.
 #include <cstdio>
 #include <map>
 
@@ -41,6 +42,8 @@ int check(const std::string& file) {
               set.parameters.size(), set.claims.size());
   const auto findings = loop::check_measured_set(set);
   print(findings, "inconsistent", "inconsistencies");
+  print(findings, "implausible", "implausible against a physical bound (or a measuring error)");
+  print(findings, "not stated", "not stated, but needed to compare a model with the numbers");
   print(findings, "as rounded", "consistent only within the rounding of the published numbers");
   print(findings, "holds", "checked and consistent");
   return 0;

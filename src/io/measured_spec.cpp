@@ -50,6 +50,7 @@ const std::map<std::string, std::vector<std::string>> kConditionWords = {
     {"waveform", {"biased_sine", "two_way_sine"}},
     {"drainage", {"undrained", "drained", "partial"}},
     {"specimen", {"cylinder", "periodic"}},
+    {"volume", {"constant", "free"}},  // constant: undrained by holding the volume (DEM)
 };
 const std::vector<Key> kOutcomeKeys = {
     {"N_L", &kCycles, 0, kInf, "cycles to liquefaction (with its criterion)"},
@@ -257,8 +258,9 @@ Claim read_claim(ConfigReader& c) {
   Claim out;
   out.where = c.where("claim");
   out.kind = c.choice("claim", {"trend", "range", "max", "relative_difference", "mean_relative_difference",
-                                "studied_range", "order"});
+                                "studied_range", "order", "porosity_trend"});
   out.text = c.text("text", "");
+  out.note = c.text("note", "");
   out.provenance = c.text("provenance");
   const Inherited from{out.provenance, c.has("source") ? c.choice("source", {"lab", "model"}) : "model"};
   std::vector<std::string> outcome_names;
@@ -310,6 +312,9 @@ Claim read_claim(ConfigReader& c) {
     const Key& k = *find_key(kConditionKeys, cond);
     out.min = read_quantity(c, "min", k, from);
     out.max = read_quantity(c, "max", k, from);
+  } else if (out.kind == "porosity_trend") {
+    out.direction = c.choice("direction", {"increasing", "decreasing"});
+    out.tests = c.scalars("tests");
   } else {  // order
     out.greater = outcome_key("greater").key;
     out.lesser = outcome_key("lesser").key;

@@ -35,7 +35,8 @@ struct Quantity {
 };
 
 // A test's conditions: numbers (sigma3c, q_s, sigma_d, f, Dr, strain_rate, diameter, height,
-// particles) and words (waveform, drainage, specimen).
+// particles) and words (waveform, drainage, specimen, volume: constant for a constant-volume
+// undrained method).
 struct Conditions {
   std::map<std::string, Quantity> numbers;
   std::map<std::string, std::string> words;
@@ -69,16 +70,17 @@ struct ModelParameter {
 // A statement of the source about its own numbers, checked by loop/data_check.
 struct Claim {
   std::string kind;  // trend | range | max | relative_difference | mean_relative_difference |
-                     // studied_range | order
+                     // studied_range | order | porosity_trend
   std::string quantity, with, direction;  // trend: `quantity` rises/falls with condition `with`
   std::string of, against;                // relative_difference: (of - against) / against
   bool absolute = false;                  // the source gives |relative difference|
   std::vector<std::pair<std::string, std::string>> pairs;  // mean_relative_difference: (of, against)
   std::string greater, lesser;            // order: outcome `greater` > outcome `lesser`
   std::string condition;                  // studied_range
+  // porosity_trend: `direction` of the porosity of `tests` during their cyclic loading
   std::vector<std::string> tests;         // the tests the claim is about
   Quantity value, min, max;
-  std::string text, provenance, where;
+  std::string text, provenance, note, where;  // note: where the encoding is a reading of the text
 };
 
 struct MeasuredSet {

@@ -61,43 +61,55 @@ TEST(SeedPaper, ReadsAsPublished) {
   EXPECT_EQ(s.sigma_lnN.value, 0.3);
 }
 
-// Each inconsistency of issue 14, item 3.
+// Each inconsistency of issue 14, item 3, and those a review of the paper added.
 TEST(SeedPaper, ListsEveryInconsistencyTheIssueNames) {
-  // Table 5's two rows with one label and different outcomes.
-  expect_verdict("same_label", {"σd = 20 kPa, f = 0.5 Hz", "103", "170"}, "inconsistent");
+  // Table 5's two rows with one label and different outcomes (1.2 sd apart if they were replicates).
+  expect_verdict("same_label", {"σd = 20 kPa, f = 0.5 Hz", "103", "170", "lab ln ratio 0.501 = 1.18 sd"}, "inconsistent");
   // Its labels against Table 2's conditions (sigma_d 10 and 20 kPa were run at 1 Hz).
   expect_verdict("not_in_plan", {"σd = 10 kPa, f = 0.5 Hz", "row 1 (f 1 Hz"}, "inconsistent");
   expect_verdict("not_in_plan", {"σd = 20 kPa, f = 0.5 Hz", "row 3 (f 1 Hz"}, "inconsistent");
   // Section 4.1's model counts 65/170/103 against its own "greater dynamic stress ... accelerates".
   expect_verdict("trend", {"65 cycles, 170 cycles, 103 cycles"}, "inconsistent");
-  // 59 (and 103, 170) a lab count in Table 5 and a model count in section 4.1.
-  for (const char* n : {"N_L 59 cycles", "N_L 103 cycles", "N_L 170 cycles"})
+  // ... and its "the higher the ... frequency, the faster the accumulation" against 59/170/425.
+  expect_verdict("trend", {"the faster the accumulation rate", "425 cycles"}, "inconsistent");
+  // 59 (and 103, 170, 13) a lab count in Table 5 and a model count in section 4.1.
+  for (const char* n : {"N_L 59 cycles", "N_L 103 cycles", "N_L 170 cycles", "N_L 13 cycles"})
     expect_verdict("lab_and_model", {n, "lab count in Table 5", "model count in section 4.1"}, "inconsistent");
+  // 65: the model's count at sigma_d 10 kPa, 0.5 Hz in Table 5 and at plan row 1 (1 Hz) in 4.1.
+  expect_verdict("same_count", {"model N_L 65 cycles", "differ in f"}, "inconsistent");
   // Table 3's simulated pore pressure 1.0 (0 % error) against Table 5's <= 0.99.
   expect_verdict("max", {"Simulated Value 1.0", "reach 0.99"}, "as rounded");
   expect_verdict("mean_relative_difference", {"Relative Error (%) 0", "mean -3.76 %"}, "inconsistent");
-  // "3.5% average underestimation" against Table 5's 3.8 %.
-  expect_verdict("mean_relative_difference", {"underestimation of 3.5%", "mean -3.76 %"}, "inconsistent");
-  // A peak ru of 1.02 > 1 (and 1.01).
-  expect_verdict("ru_above_one", {"peak ru 1.02"}, "inconsistent");
-  expect_verdict("ru_above_one", {"peak ru 1.01"}, "inconsistent");
+  // "3.5% average underestimation": Table 5's values give 3.76 %, but 2.77-4.73 % within their
+  // rounding to 0.01, so the text is consistent with them as rounded.
+  expect_verdict("mean_relative_difference", {"underestimation of 3.5%", "mean -3.76 %", "-4.73 to -2.77 %"},
+                 "as rounded");
+  // A peak ru of 1.02 > 1 (and 1.01): beyond any rounding, a measuring matter.
+  expect_verdict("ru_above_one", {"peak ru 1.02"}, "implausible");
+  expect_verdict("ru_above_one", {"peak ru 1.01"}, "implausible");
   // The lab's N_L criterion never stated (nor the model's).
-  expect_verdict("criterion_missing", {"the lab N_L criterion", "4 counts"}, "inconsistent");
-  expect_verdict("criterion_missing", {"the model N_L criterion"}, "inconsistent");
+  expect_verdict("criterion_missing", {"the lab N_L criterion", "4 counts"}, "not stated");
+  expect_verdict("criterion_missing", {"the model N_L criterion"}, "not stated");
   // The conclusions' 5-40 Hz and 10-200 kPa that the body never used.
   expect_verdict("studied_range", {"f 5 Hz-40 Hz", "0.5-2.5 Hz"}, "inconsistent");
   expect_verdict("studied_range", {"sigma_d 10 kPa-200 kPa", "10-60 kPa"}, "inconsistent");
-  // Z > Zm claimed, though Zm >= Z whenever Z >= 1; and the two claims contradict each other.
-  expect_verdict("order", {"Conclusions (2)", "Z > Zm is impossible"}, "inconsistent");
+  // Z > Zm (the conclusions' numbers) is impossible at Z >= 1; the two claims contradict each other.
+  expect_verdict("order", {"section 4.2", "gives Zm 3.8, Z 4.2", "Z > Zm is impossible"}, "inconsistent");
   expect_verdict("order", {"says Zm > Z", "says Z > Zm"}, "inconsistent");
-  // Lab ru >= 0.98 under a one-way wave: each of the three train rows.
-  expect_verdict("one_way_ru", {"peak ru 0.99", "q_s - sigma_d = 20 kPa", "M 2.61"}, "inconsistent");
-  expect_verdict("one_way_ru", {"peak ru 1.01", "more than any friction angle gives"}, "inconsistent");
-  expect_verdict("one_way_ru", {"peak ru 0.98"}, "inconsistent");
-  // Table 4's kn against Table 3's modulus.
-  expect_verdict("stiffness_scale", {"kn 3e8 N/m", "92 MPa", "1.31 m"}, "inconsistent");
+  // Ru >= 0.98 under a one-way wave: the three lab train rows, and the model's 0.95 at q_min 20 kPa.
+  expect_verdict("one_way_ru", {"peak ru 0.99", "q_s - sigma_d = 20 kPa", "M 2.61"}, "implausible");
+  expect_verdict("one_way_ru", {"peak ru 1.01", "more than any friction angle gives"}, "implausible");
+  expect_verdict("one_way_ru", {"peak ru 0.98"}, "implausible");
+  expect_verdict("one_way_ru", {"(model): peak ru 0.95"}, "implausible");
+  // Table 4's kn against Table 3's (undrained, E_u = 3 G) modulus.
+  expect_verdict("stiffness_scale", {"kn 3e8 N/m", "undrained initial modulus 92 MPa", "at most 1.96 m"},
+                 "inconsistent");
   // Friction 1.7 in the text against 0.5 in Table 4.
   expect_verdict("parameter_conflict", {"friction: 0.5", "1.7"}, "inconsistent");
+  // Section 5's 18 % softer skeleton against Table 3's 6.1 %.
+  expect_verdict("relative_difference", {"18% reduction", "-6.12 %"}, "inconsistent");
+  // A porosity that falls in tests run at constant volume.
+  expect_verdict("porosity_trend", {"constant volume", "t5_model_1"}, "inconsistent");
 }
 
 // What the paper gets right is not flagged: the checks are not a list of accusations.
@@ -109,6 +121,8 @@ TEST(SeedPaper, PassesWhatTheNumbersSupport) {
   expect_verdict("relative_difference", {"620%"}, "holds");
   expect_verdict("trend", {"rises with f", "59 cycles, 170 cycles, 425 cycles"}, "holds");
   expect_verdict("parameter_conflict", {"local_damping"}, "holds");
+  // Within its rounding: the lab range 0.99-1.02 against Table 5's 0.98 (0.985 both ways).
+  expect_verdict("range", {"0.99–1.02"}, "as rounded");
 }
 
 // The ru a one-way wave allows: ru_max = 1 - q_min (1/M - 1/3) / sigma'_3c.
@@ -122,16 +136,18 @@ TEST(DataCheck, OneWayRuBound) {
   EXPECT_NEAR(loop::max_ru_one_way(0, 100e3, 30), 1.0, 1e-12);
 }
 
-// The affine radius: K = Z phi kn / (6 pi R); Poisson's ratio (kn - ks) / (4 kn + ks), which is
-// 1/4 for central forces (ks = 0) and 0 for ks = kn (the affine limits of Bathurst & Rothenburg
-// 1988); E = 3 K (1 - 2 nu).
+// The affine radius: K = Z phi kn / (6 pi R), G = Z phi (2 kn + 3 ks) / (20 pi R); Poisson's
+// ratio (kn - ks) / (4 kn + ks), which is 1/4 for central forces (ks = 0) and 0 for ks = kn (the
+// affine limits of Bathurst & Rothenburg 1988); drained E = 3 K (1 - 2 nu), undrained E_u = 3 G.
 TEST(DataCheck, AffineRadius) {
   const double kn = 1e6, Z = 6, phi = 0.6, E = 1e7;
-  const double K_per_R = Z * phi * kn / (6 * std::numbers::pi);  // K * R
-  // ks = kn: E = 3 K, so R = 3 (K R) / E.
-  EXPECT_NEAR(loop::affine_radius_for_modulus(kn, kn, Z, phi, E), 3 * K_per_R / E, 1e-12);
-  // ks = 0: nu = 1/4, E = 3 K / 2.
-  EXPECT_NEAR(loop::affine_radius_for_modulus(kn, 0, Z, phi, E), 1.5 * K_per_R / E, 1e-12);
+  const double K_R = Z * phi * kn / (6 * std::numbers::pi);  // K * R
+  // ks = kn: E = 3 K, so R = 3 (K R) / E; G = 1.5 K (nu = 0), so undrained R = 4.5 (K R) / E.
+  EXPECT_NEAR(loop::affine_radius_for_modulus(kn, kn, Z, phi, E, false), 3 * K_R / E, 1e-12);
+  EXPECT_NEAR(loop::affine_radius_for_modulus(kn, kn, Z, phi, E, true), 4.5 * K_R / E, 1e-12);
+  // ks = 0: nu = 1/4, E = 3 K / 2; G = 0.6 K, E_u = 1.8 K.
+  EXPECT_NEAR(loop::affine_radius_for_modulus(kn, 0, Z, phi, E, false), 1.5 * K_R / E, 1e-12);
+  EXPECT_NEAR(loop::affine_radius_for_modulus(kn, 0, Z, phi, E, true), 1.8 * K_R / E, 1e-12);
 }
 
 // Bad measured files: each error names the file, the line and the key.
