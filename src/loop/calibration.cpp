@@ -1,0 +1,222 @@
+#include "loop/calibration.hpp"
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_multifit_nlinear.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace liq::loop {
+namespace {
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s.precision(3);
+  s << x;
+  return s.str();
+}
+
+double width(const FreeParameter& p) { return p.hi - p.lo; }
+
+// p = lo + (hi - lo) (1 + sin u) / 2 keeps every trial inside the prior.
+double to_p(const FreeParameter& p, double u) { return p.lo + width(p) * (1 + std::sin(u)) / 2; }
+double dp_du(const FreeParameter& p, double u) { return width(p) * std::cos(u) / 2; }
+double to_u(const FreeParameter& p, double x) {
+  const double z = std::clamp(2 * (x - p.lo) / width(p) - 1, -1 + 1e-6, 1 - 1e-6);  // off the bounds
+  return std::asin(z);
+}
+
+struct Problem {
+  const std::vector<FreeParameter>* parameters;
+  const std::vector<Target>* targets;
+  const ForwardModel* model;
+  const CalibrationOptions* options;
+  std::vector<double> s;  // per target: sqrt(sigma^2 + se^2) at the start
+  std::vector<Trial>* trials;
+  std::string error;
+
+  Prediction evaluate(const std::vector<double>& p) {
+    Prediction y = (*model)(p);
+    if (y.value.size() != targets->size()) throw std::runtime_error("the model gave the wrong number of predictions");
+    if (y.se.empty()) y.se.assign(y.value.size(), 0.0);
+    Trial t{p, y.value, 0};
+    for (std::size_t i = 0; i < y.value.size(); ++i) {
+      const double r = (y.value[i] - (*targets)[i].value) / (s.empty() ? 1.0 : s[i]);
+      t.chi2 += r * r;
+    }
+    trials->push_back(t);
+    return y;
+  }
+
+  // Central differences in p with steps of step_fraction prior widths (one-sided at a bound).
+  std::vector<std::vector<double>> jacobian(const std::vector<double>& p) {
+    const auto& P = *parameters;
+    std::vector<std::vector<double>> J(targets->size(), std::vector<double>(P.size(), 0.0));
+    for (std::size_t j = 0; j < P.size(); ++j) {
+      const double h = options->step_fraction * width(P[j]);
+      double a = p[j] - h, b = p[j] + h;
+      if (a < P[j].lo) a = p[j], b = std::min(P[j].hi, p[j] + h);
+      if (b > P[j].hi) b = p[j], a = std::max(P[j].lo, p[j] - h);
+      auto pa = p, pb = p;
+      pa[j] = a, pb[j] = b;
+      const Prediction ya = evaluate(pa), yb = evaluate(pb);
+      for (std::size_t i = 0; i < targets->size(); ++i) J[i][j] = (yb.value[i] - ya.value[i]) / (b - a);
+    }
+    return J;
+  }
+
+  std::vector<double> params_of(const gsl_vector* u) const {
+    std::vector<double> p(parameters->size());
+    for (std::size_t j = 0; j < p.size(); ++j) p[j] = to_p((*parameters)[j], gsl_vector_get(u, j));
+    return p;
+  }
+};
+
+int residual_f(const gsl_vector* u, void* data, gsl_vector* f) {
+  auto* pr = static_cast<Problem*>(data);
+  try {
+    const Prediction y = pr->evaluate(pr->params_of(u));
+    for (std::size_t i = 0; i < y.value.size(); ++i)
+      gsl_vector_set(f, i, (y.value[i] - (*pr->targets)[i].value) / pr->s[i]);
+    return GSL_SUCCESS;
+  } catch (const std::exception& e) {
+    pr->error = e.what();
+    return GSL_EBADFUNC;
+  }
+}
+
+int residual_df(const gsl_vector* u, void* data, gsl_matrix* J) {
+  auto* pr = static_cast<Problem*>(data);
+  try {
+    const auto p = pr->params_of(u);
+    const auto Jp = pr->jacobian(p);
+    for (std::size_t i = 0; i < Jp.size(); ++i)
+      for (std::size_t j = 0; j < p.size(); ++j)
+        gsl_matrix_set(J, i, j, Jp[i][j] / pr->s[i] * dp_du((*pr->parameters)[j], gsl_vector_get(u, j)));
+    return GSL_SUCCESS;
+  } catch (const std::exception& e) {
+    pr->error = e.what();
+    return GSL_EBADFUNC;
+  }
+}
+
+double chi2_of(const Prediction& y, const std::vector<Target>& t, const std::vector<double>& s) {
+  double c = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) c += std::pow((y.value[i] - t[i].value) / s[i], 2);
+  return c;
+}
+
+}  // namespace
+
+Identifiability identifiability(const std::vector<std::vector<double>>& jacobian, const std::vector<double>& s,
+                                const std::vector<FreeParameter>& parameters, double max_sd_in_widths) {
+  Identifiability out;
+  const long n = long(jacobian.size()), m = long(parameters.size());
+  out.sd_in_widths.assign(m, std::numeric_limits<double>::infinity());
+  if (m > n) {
+    out.ok = false;
+    out.reason = std::to_string(m) + " parameters are free but only " + std::to_string(n) +
+                 " targets constrain them: fix one (e.g. '" + parameters.back().key + "') or add a target";
+    return out;
+  }
+  Eigen::MatrixXd Js(n, m);
+  for (long i = 0; i < n; ++i)
+    for (long j = 0; j < m; ++j) Js(i, j) = jacobian[i][j] * width(parameters[j]) / s[i];
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Js, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double tol = 1e-9 * std::max(sv.size() ? sv(0) : 0.0, 1e-300);
+  if (sv.size() == 0 || sv(sv.size() - 1) <= tol) {
+    // The parameter with the largest share of the undetermined direction.
+    Eigen::Index j = 0;
+    svd.matrixV().col(m - 1).cwiseAbs().maxCoeff(&j);
+    out.ok = false;
+    out.reason = "the targets do not determine '" + parameters[j].key +
+                 "' (the scaled Jacobian has rank below the " + std::to_string(m) + " free parameters)";
+    return out;
+  }
+  // Covariance in prior widths: V S^-2 V^T.
+  const Eigen::MatrixXd V = svd.matrixV();
+  const Eigen::MatrixXd C = V * sv.cwiseInverse().cwiseAbs2().asDiagonal() * V.transpose();
+  long worst = 0;
+  for (long j = 0; j < m; ++j) {
+    out.sd_in_widths[j] = std::sqrt(C(j, j));
+    if (out.sd_in_widths[j] > out.sd_in_widths[worst]) worst = j;
+  }
+  if (out.sd_in_widths[worst] > max_sd_in_widths) {
+    out.ok = false;
+    out.reason = "'" + parameters[worst].key + "' is determined only to " + fmt(out.sd_in_widths[worst]) +
+                 " of its prior width (standard deviation; the bound is " + fmt(max_sd_in_widths) +
+                 "): the targets cannot fix it, so fix it or add a target";
+  }
+  return out;
+}
+
+CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const std::vector<Target>& targets,
+                            const ForwardModel& model, const CalibrationOptions& options) {
+  if (options.step_fraction < 0.05) throw std::invalid_argument("finite-difference steps below 5% of a prior width");
+  for (const auto& p : parameters)
+    if (!(p.hi > p.lo) || p.start < p.lo || p.start > p.hi)
+      throw std::invalid_argument("parameter '" + p.key + "': the prior needs lo < hi and the start inside it");
+  CalibrationResult out;
+  Problem pr{&parameters, &targets, &model, &options, {}, &out.trials, ""};
+  std::vector<double> p0;
+  for (const auto& p : parameters) p0.push_back(p.start);
+  const Prediction y0 = pr.evaluate(p0);
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    pr.s.push_back(std::sqrt(targets[i].sigma * targets[i].sigma + y0.se[i] * y0.se[i]));
+  out.before = y0.value;
+  out.chi2_before = out.trials.front().chi2 = chi2_of(y0, targets, pr.s);
+
+  const Identifiability at_start = identifiability(pr.jacobian(p0), pr.s, parameters, options.max_sd_in_widths);
+  if (!at_start.ok) {
+    out.refused = true;
+    out.reason = "at the start point: " + at_start.reason;
+    return out;
+  }
+
+  const std::size_t n = targets.size(), m = parameters.size();
+  gsl_multifit_nlinear_fdf fdf{};
+  fdf.f = residual_f;
+  fdf.df = residual_df;
+  fdf.n = n;
+  fdf.p = m;
+  fdf.params = &pr;
+  gsl_multifit_nlinear_parameters gp = gsl_multifit_nlinear_default_parameters();
+  gp.trs = gsl_multifit_nlinear_trs_lm;
+  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &gp, n, m);
+  gsl_vector* u = gsl_vector_alloc(m);
+  for (std::size_t j = 0; j < m; ++j) gsl_vector_set(u, j, to_u(parameters[j], p0[j]));
+  int info = 0;
+  int status = gsl_multifit_nlinear_init(u, &fdf, w);
+  if (status == GSL_SUCCESS)
+    status = gsl_multifit_nlinear_driver(std::size_t(options.max_iterations), 1e-6, 1e-8, 0.0, nullptr, nullptr, &info, w);
+  out.converged = status == GSL_SUCCESS;
+  out.iterations = long(gsl_multifit_nlinear_niter(w));
+  const std::vector<double> p = pr.params_of(gsl_multifit_nlinear_position(w));
+  gsl_vector_free(u);
+  gsl_multifit_nlinear_free(w);
+  if (!pr.error.empty()) throw std::runtime_error("the forward model failed: " + pr.error);
+
+  const Prediction y = pr.evaluate(p);
+  out.value = p;
+  out.after = y.value;
+  out.chi2_after = out.trials.back().chi2 = chi2_of(y, targets, pr.s);
+  const Identifiability at_end = identifiability(pr.jacobian(p), pr.s, parameters, options.max_sd_in_widths);
+  if (!at_end.ok) {
+    out.refused = true;
+    out.reason = "at the solution: " + at_end.reason;
+  }
+  for (std::size_t j = 0; j < m; ++j) {
+    const double sd = at_end.sd_in_widths[j] * width(parameters[j]);
+    out.sd.push_back(sd);
+    out.lo95.push_back(std::max(parameters[j].lo, p[j] - 1.959964 * sd));
+    out.hi95.push_back(std::min(parameters[j].hi, p[j] + 1.959964 * sd));
+  }
+  return out;
+}
+
+}  // namespace liq::loop

@@ -1,0 +1,129 @@
+// The fitting and refusal logic of `liq calibrate` (issue 14, item 4, acceptance 3) on analytic
+// forward models: a linear one, whose estimate and covariance are known in closed form and whose
+// 95% intervals must cover the truth 95% of the time (shown by simulation); a nonlinear one
+// shaped like the CU targets' dependence on stiffness and rolling friction; and the ill-posed
+// requests the rule must refuse, naming the parameter.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+#include "loop/calibration.hpp"
+
+namespace liq::loop {
+namespace {
+
+// pred = A p: two targets, two parameters in [0, 1].
+const Eigen::Matrix2d kA = (Eigen::Matrix2d() << 2.0, 1.0, 0.5, 3.0).finished();
+
+Prediction linear(const std::vector<double>& p) {
+  const Eigen::Vector2d y = kA * Eigen::Vector2d(p[0], p[1]);
+  return {{y(0), y(1)}, {0.0, 0.0}};
+}
+
+std::vector<FreeParameter> unit_priors() { return {{"a", 0.0, 1.0, 0.5}, {"b", 0.0, 1.0, 0.5}}; }
+
+TEST(Calibration, LinearModelRecoversTheTruthWithItsClosedFormCovariance) {
+  const Eigen::Vector2d truth(0.3, 0.7), sigma(0.01, 0.02);
+  const Eigen::Vector2d y = kA * truth;
+  const CalibrationResult r = calibrate(unit_priors(), {{"y1", y(0), sigma(0)}, {"y2", y(1), sigma(1)}}, linear);
+  ASSERT_FALSE(r.refused) << r.reason;
+  EXPECT_NEAR(r.value[0], 0.3, 1e-6);
+  EXPECT_NEAR(r.value[1], 0.7, 1e-6);
+  EXPECT_LT(r.chi2_after, 1e-8);
+  // Cov = (A^T W A)^-1, W = diag(1/sigma^2); central differences are exact on a linear model.
+  const Eigen::Matrix2d W = sigma.cwiseInverse().cwiseAbs2().asDiagonal();
+  const Eigen::Matrix2d C = (kA.transpose() * W * kA).inverse();
+  EXPECT_NEAR(r.sd[0], std::sqrt(C(0, 0)), 1e-9);
+  EXPECT_NEAR(r.sd[1], std::sqrt(C(1, 1)), 1e-9);
+  EXPECT_NEAR(r.hi95[0] - r.lo95[0], 2 * 1.959964 * std::sqrt(C(0, 0)), 1e-9);
+  EXPECT_FALSE(r.trials.empty());
+}
+
+// E and q of a CU test against contact stiffness k and rolling friction mu_r, in the shapes a
+// DEM calibration meets (power laws, one target mostly stiffness, the other mostly mu_r).
+Prediction cu_like(const std::vector<double>& p) {
+  const double k = p[0] / 1e8, mu = p[1];
+  return {{80e6 * std::pow(k, 0.6) * (1 + 0.5 * mu), 200e3 * std::pow(0.2 + mu, 0.7) * std::pow(k, 0.05)}, {0, 0}};
+}
+
+TEST(Calibration, NonlinearModelRecoversKnownParameters) {
+  const std::vector<double> truth = {1.5e8, 0.25};
+  const Prediction y = cu_like(truth);
+  const std::vector<FreeParameter> priors = {{"material.contact.normal.E", 2e7, 5e8, 1e8},
+                                             {"material.contact.rolling.mu_r", 0.0, 0.5, 0.1}};
+  const CalibrationResult r =
+      calibrate(priors, {{"initial_modulus", y.value[0], 0.05 * y.value[0]}, {"peak_q", y.value[1], 0.05 * y.value[1]}},
+                cu_like);
+  ASSERT_FALSE(r.refused) << r.reason;
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.value[0] / truth[0], 1.0, 1e-4);
+  EXPECT_NEAR(r.value[1], truth[1], 1e-4);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_LE(r.lo95[j], truth[j]);
+    EXPECT_GE(r.hi95[j], truth[j]);
+  }
+  EXPECT_GT(r.chi2_before, 1.0);
+  EXPECT_LT(r.chi2_after, 1e-6);
+}
+
+// Targets with Gaussian noise of their stated sigma: the 95% interval of each parameter covers
+// the truth in 95% of 4000 fits (seed fixed: 0.957 and 0.953). The band is three binomial
+// standard deviations, 0.95 +- 3 sqrt(0.95 * 0.05 / 4000) = [0.940, 0.960]; the priors are wide
+// enough (sd ~ 0.005 against a width of 1) that clipping never matters.
+TEST(Calibration, IntervalsCoverTheTruthAtTheirNominalRate) {
+  const Eigen::Vector2d truth(0.3, 0.7), sigma(0.01, 0.02);
+  std::mt19937_64 rng(20261217);
+  std::normal_distribution<double> z(0.0, 1.0);
+  const int draws = 4000;
+  int cover[2] = {0, 0};
+  for (int k = 0; k < draws; ++k) {
+    const Eigen::Vector2d y = kA * truth;
+    const double y1 = y(0) + sigma(0) * z(rng), y2 = y(1) + sigma(1) * z(rng);
+    const CalibrationResult r = calibrate(unit_priors(), {{"y1", y1, sigma(0)}, {"y2", y2, sigma(1)}}, linear);
+    ASSERT_FALSE(r.refused) << r.reason;
+    for (int j = 0; j < 2; ++j) cover[j] += r.lo95[j] <= truth(j) && truth(j) <= r.hi95[j];
+  }
+  for (int j = 0; j < 2; ++j) {
+    const double rate = double(cover[j]) / draws;
+    RecordProperty("coverage_" + std::to_string(j), std::to_string(rate));
+    EXPECT_GE(rate, 0.940) << "parameter " << j;
+    EXPECT_LE(rate, 0.960) << "parameter " << j;
+  }
+}
+
+TEST(Calibration, RefusesMoreFreeParametersThanTargets) {
+  auto three = [](const std::vector<double>& p) { return Prediction{{p[0] + p[1], p[1] + p[2]}, {0, 0}}; };
+  const CalibrationResult r =
+      calibrate({{"a", 0, 1, 0.5}, {"b", 0, 1, 0.5}, {"c", 0, 1, 0.5}}, {{"y1", 1.0, 0.01}, {"y2", 1.0, 0.01}}, three);
+  EXPECT_TRUE(r.refused);
+  EXPECT_NE(r.reason.find("3 parameters are free but only 2 targets"), std::string::npos) << r.reason;
+}
+
+TEST(Calibration, RefusesAParameterNoTargetDepends) {
+  auto blind = [](const std::vector<double>& p) { return Prediction{{2 * p[0], 3 * p[0]}, {0, 0}}; };
+  const CalibrationResult r = calibrate(unit_priors(), {{"y1", 1.0, 0.01}, {"y2", 1.5, 0.01}}, blind);
+  EXPECT_TRUE(r.refused);
+  EXPECT_NE(r.reason.find("do not determine 'b'"), std::string::npos) << r.reason;
+}
+
+TEST(Calibration, RefusesAParameterDeterminedToLessThanHalfItsPrior) {
+  // b moves the targets by 0.002 over its whole prior, against sigmas of 0.01: sd ~ 3.5 widths.
+  auto weak = [](const std::vector<double>& p) {
+    return Prediction{{p[0] + 0.002 * p[1], 2 * p[0] - 0.002 * p[1]}, {0, 0}};
+  };
+  const CalibrationResult r = calibrate(unit_priors(), {{"y1", 0.5, 0.01}, {"y2", 1.0, 0.01}}, weak);
+  EXPECT_TRUE(r.refused);
+  EXPECT_NE(r.reason.find("'b' is determined only to"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.reason.find("'a'"), std::string::npos) << r.reason;
+}
+
+TEST(Calibration, NoiseSizedStepsOnly) {
+  CalibrationOptions o;
+  o.step_fraction = 0.01;
+  EXPECT_THROW(calibrate(unit_priors(), {{"y1", 1, 0.1}, {"y2", 1, 0.1}}, linear, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liq::loop
