@@ -1,6 +1,7 @@
 #include "loop/calibration.hpp"
 
 #include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
 #include <Eigen/Dense>
@@ -43,6 +44,7 @@ struct Problem {
     Prediction y = (*model)(p);
     if (y.value.size() != targets->size()) throw std::runtime_error("the model gave the wrong number of predictions");
     if (y.se.empty()) y.se.assign(y.value.size(), 0.0);
+    if (y.se.size() != y.value.size()) throw std::runtime_error("the model gave the wrong number of standard errors");
     Trial t{p, y.value, 0};
     for (std::size_t i = 0; i < y.value.size(); ++i) {
       const double r = (y.value[i] - (*targets)[i].value) / (s.empty() ? 1.0 : s[i]);
@@ -52,19 +54,26 @@ struct Problem {
     return y;
   }
 
-  // Central differences in p with steps of step_fraction prior widths (one-sided at a bound).
-  std::vector<std::vector<double>> jacobian(const std::vector<double>& p) {
+  // Central differences in p over 2h, h = step_fraction prior widths; near a bound the stencil
+  // shifts inside ([lo, lo + 2h]) rather than halving, so its baseline never drops below 2h.
+  // `sd` gets each slope's noise from the two points' standard errors, (se_a^2 + se_b^2)^0.5 /
+  // (b - a): an upper bound, since common random numbers correlate the two.
+  std::vector<std::vector<double>> jacobian(const std::vector<double>& p, std::vector<std::vector<double>>* sd = nullptr) {
     const auto& P = *parameters;
     std::vector<std::vector<double>> J(targets->size(), std::vector<double>(P.size(), 0.0));
+    if (sd) *sd = J;
     for (std::size_t j = 0; j < P.size(); ++j) {
       const double h = options->step_fraction * width(P[j]);
       double a = p[j] - h, b = p[j] + h;
-      if (a < P[j].lo) a = p[j], b = std::min(P[j].hi, p[j] + h);
-      if (b > P[j].hi) b = p[j], a = std::max(P[j].lo, p[j] - h);
+      if (a < P[j].lo) a = P[j].lo, b = P[j].lo + 2 * h;
+      if (b > P[j].hi) b = P[j].hi, a = P[j].hi - 2 * h;
       auto pa = p, pb = p;
       pa[j] = a, pb[j] = b;
       const Prediction ya = evaluate(pa), yb = evaluate(pb);
-      for (std::size_t i = 0; i < targets->size(); ++i) J[i][j] = (yb.value[i] - ya.value[i]) / (b - a);
+      for (std::size_t i = 0; i < targets->size(); ++i) {
+        J[i][j] = (yb.value[i] - ya.value[i]) / (b - a);
+        if (sd) (*sd)[i][j] = std::hypot(ya.se[i], yb.se[i]) / (b - a);
+      }
     }
     return J;
   }
@@ -113,16 +122,33 @@ double chi2_of(const Prediction& y, const std::vector<Target>& t, const std::vec
 }  // namespace
 
 Identifiability identifiability(const std::vector<std::vector<double>>& jacobian, const std::vector<double>& s,
-                                const std::vector<FreeParameter>& parameters, double max_sd_in_widths) {
+                                const std::vector<FreeParameter>& parameters, double max_sd_in_widths,
+                                const std::vector<std::vector<double>>& jacobian_sd) {
   Identifiability out;
   const long n = long(jacobian.size()), m = long(parameters.size());
   out.sd_in_widths.assign(m, std::numeric_limits<double>::infinity());
   if (m > n) {
+    std::string names;
+    for (const auto& p : parameters) names += (names.empty() ? "'" : ", '") + p.key + "'";
     out.ok = false;
     out.reason = std::to_string(m) + " parameters are free but only " + std::to_string(n) +
-                 " targets constrain them: fix one (e.g. '" + parameters.back().key + "') or add a target";
+                 " targets constrain them: fix " + std::to_string(m - n) + " of " + names + " or add targets";
     return out;
   }
+  // A parameter whose every slope is within 3 sd of the model's noise is fitted to noise.
+  if (!jacobian_sd.empty())
+    for (long j = 0; j < m; ++j) {
+      bool significant = false;
+      for (long i = 0; i < n; ++i) significant = significant || std::abs(jacobian[i][j]) > 3 * jacobian_sd[i][j];
+      if (!significant) {
+        bool noisy = false;
+        for (long i = 0; i < n; ++i) noisy = noisy || jacobian_sd[i][j] > 0;
+        out.ok = false;
+        out.reason = "no target responds to '" + parameters[j].key + "'" +
+                     (noisy ? " beyond the model's own noise (every slope within 3 standard errors)" : "");
+        return out;
+      }
+    }
   Eigen::MatrixXd Js(n, m);
   for (long i = 0; i < n; ++i)
     for (long j = 0; j < m; ++j) Js(i, j) = jacobian[i][j] * width(parameters[j]) / s[i];
@@ -141,16 +167,16 @@ Identifiability identifiability(const std::vector<std::vector<double>>& jacobian
   // Covariance in prior widths: V S^-2 V^T.
   const Eigen::MatrixXd V = svd.matrixV();
   const Eigen::MatrixXd C = V * sv.cwiseInverse().cwiseAbs2().asDiagonal() * V.transpose();
-  long worst = 0;
+  std::string over;
   for (long j = 0; j < m; ++j) {
     out.sd_in_widths[j] = std::sqrt(C(j, j));
-    if (out.sd_in_widths[j] > out.sd_in_widths[worst]) worst = j;
+    if (out.sd_in_widths[j] > max_sd_in_widths)
+      over += (over.empty() ? "'" : ", '") + parameters[j].key + "' to " + fmt(out.sd_in_widths[j]);
   }
-  if (out.sd_in_widths[worst] > max_sd_in_widths) {
+  if (!over.empty()) {
     out.ok = false;
-    out.reason = "'" + parameters[worst].key + "' is determined only to " + fmt(out.sd_in_widths[worst]) +
-                 " of its prior width (standard deviation; the bound is " + fmt(max_sd_in_widths) +
-                 "): the targets cannot fix it, so fix it or add a target";
+    out.reason = "determined only " + over + " of its prior width (standard deviation; the bound is " +
+                 fmt(max_sd_in_widths) + "): the targets cannot fix it, so fix it or add a target";
   }
   return out;
 }
@@ -166,12 +192,17 @@ CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const 
   std::vector<double> p0;
   for (const auto& p : parameters) p0.push_back(p.start);
   const Prediction y0 = pr.evaluate(p0);
-  for (std::size_t i = 0; i < targets.size(); ++i)
-    pr.s.push_back(std::sqrt(targets[i].sigma * targets[i].sigma + y0.se[i] * y0.se[i]));
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    pr.s.push_back(std::hypot(targets[i].sigma, y0.se[i]));
+    if (!(pr.s.back() > 0)) throw std::invalid_argument("target '" + targets[i].name + "' has no uncertainty (sigma 0)");
+  }
   out.before = y0.value;
   out.chi2_before = out.trials.front().chi2 = chi2_of(y0, targets, pr.s);
 
-  const Identifiability at_start = identifiability(pr.jacobian(p0), pr.s, parameters, options.max_sd_in_widths);
+  if (parameters.empty()) throw std::invalid_argument("no free parameter");
+  std::vector<std::vector<double>> J0_sd;
+  const auto J0 = pr.jacobian(p0, &J0_sd);
+  const Identifiability at_start = identifiability(J0, pr.s, parameters, options.max_sd_in_widths, J0_sd);
   if (!at_start.ok) {
     out.refused = true;
     out.reason = "at the start point: " + at_start.reason;
@@ -205,8 +236,28 @@ CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const 
   out.value = p;
   out.after = y.value;
   out.chi2_after = out.trials.back().chi2 = chi2_of(y, targets, pr.s);
-  const Identifiability at_end = identifiability(pr.jacobian(p), pr.s, parameters, options.max_sd_in_widths);
-  if (!at_end.ok) {
+  out.dof = long(n) - long(m);
+  // The intervals use the model's standard errors at the solution, where they were measured.
+  for (std::size_t i = 0; i < n; ++i) pr.s[i] = std::hypot(targets[i].sigma, y.se[i]);
+  std::vector<std::vector<double>> J_sd;
+  const auto J = pr.jacobian(p, &J_sd);
+  const Identifiability at_end = identifiability(J, pr.s, parameters, options.max_sd_in_widths, J_sd);
+  // GSL may stop on "no progress" or the iteration cap at a point that is already the optimum
+  // (a start on it, say): the fit counts as converged where the scaled gradient J^T r vanishes.
+  if (!out.converged) {
+    double g_max = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      double g = 0;
+      for (std::size_t i = 0; i < n; ++i) g += J[i][j] * width(parameters[j]) / pr.s[i] * (y.value[i] - targets[i].value) / pr.s[i];
+      g_max = std::max(g_max, std::abs(g));
+    }
+    out.converged = g_max <= 1e-6 * (1 + out.chi2_after);
+  }
+  if (!out.converged) {
+    out.refused = true;
+    out.reason = std::string("the minimiser did not converge (") + gsl_strerror(status) + " after " +
+                 std::to_string(out.iterations) + " iterations): no intervals";
+  } else if (!at_end.ok) {
     out.refused = true;
     out.reason = "at the solution: " + at_end.reason;
   }

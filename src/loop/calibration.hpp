@@ -7,13 +7,22 @@
 //
 // The forward model is an ensemble in practice: noisy, so its Jacobian is taken by central
 // differences with steps of a stated fraction (>= 5%) of each prior width, never GSL's own
-// tiny steps, which would differentiate the packing noise.
+// tiny steps, which would differentiate the packing noise. s_i takes the model's se at the
+// start for the fit and at the solution for the intervals.
 //
 // The ill-posed rule, applied at the start and at the solution, on the Jacobian scaled by each
 // target's s_i and each parameter's prior width, J_ij = dpred_i/dp_j * width_j / s_i: refused,
-// naming the parameter, when more parameters are free than the targets determine (the rank
-// of J), or when a parameter's standard deviation, sqrt((J^T J)^-1_jj) in prior widths,
-// exceeds one half.
+// naming the parameter, when more parameters are free than targets, when no target responds to
+// one beyond the model's noise (every slope within 3 of its standard errors), when the targets
+// do not determine one (the rank of J), or when a parameter's standard deviation,
+// sqrt((J^T J)^-1_jj) in prior widths, exceeds one half. The marginal test is the issue's
+// "a direction's sd exceeds half its prior width": the sd of w.p is at most sum |w_j| sd_j,
+// and w spans sum |w_j| widths of the prior box, so the worst direction is an axis.
+//
+// What sigma must hold: a lab result is one specimen and the ensemble mean predicts the mean of
+// specimens, so sigma includes the specimen-to-specimen scatter (not only the lab's reading
+// error). Not yet modelled: the correlation between targets measured on the same packings (the
+// covariance treats them as independent), and the t quantile of a small ensemble's se.
 #include <functional>
 #include <string>
 #include <vector>
@@ -61,14 +70,17 @@ struct CalibrationResult {
   std::vector<double> value, sd, lo95, hi95;  // per parameter; the interval clipped to the prior
   std::vector<double> before, after;          // predictions at the start and at the solution
   double chi2_before = 0, chi2_after = 0;
+  long dof = 0;  // targets - parameters: chi2_after's degrees of freedom (0: no test of fit)
   std::vector<Trial> trials;                  // every forward evaluation, in order
   long iterations = 0;
   bool converged = false;
 };
 
 // The ill-posed rule on a Jacobian (rows: targets, columns: parameters) and the targets' s_i.
+// jacobian_sd: each slope's standard error (empty: an exact model).
 Identifiability identifiability(const std::vector<std::vector<double>>& jacobian, const std::vector<double>& s,
-                                const std::vector<FreeParameter>& parameters, double max_sd_in_widths);
+                                const std::vector<FreeParameter>& parameters, double max_sd_in_widths,
+                                const std::vector<std::vector<double>>& jacobian_sd = {});
 
 CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const std::vector<Target>& targets,
                             const ForwardModel& model, const CalibrationOptions& options = {});

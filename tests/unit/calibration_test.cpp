@@ -38,7 +38,12 @@ TEST(Calibration, LinearModelRecoversTheTruthWithItsClosedFormCovariance) {
   EXPECT_NEAR(r.sd[0], std::sqrt(C(0, 0)), 1e-9);
   EXPECT_NEAR(r.sd[1], std::sqrt(C(1, 1)), 1e-9);
   EXPECT_NEAR(r.hi95[0] - r.lo95[0], 2 * 1.959964 * std::sqrt(C(0, 0)), 1e-9);
-  EXPECT_FALSE(r.trials.empty());
+  // The first trials: the start, then its Jacobian's stencil, +-5% of a's and b's prior width.
+  ASSERT_GE(r.trials.size(), 5u);
+  EXPECT_DOUBLE_EQ(r.trials[1].parameters[0], 0.45);
+  EXPECT_DOUBLE_EQ(r.trials[2].parameters[0], 0.55);
+  EXPECT_DOUBLE_EQ(r.trials[3].parameters[1], 0.45);
+  EXPECT_DOUBLE_EQ(r.trials[4].parameters[1], 0.55);
 }
 
 // E and q of a CU test against contact stiffness k and rolling friction mu_r, in the shapes a
@@ -66,6 +71,17 @@ TEST(Calibration, NonlinearModelRecoversKnownParameters) {
   }
   EXPECT_GT(r.chi2_before, 1.0);
   EXPECT_LT(r.chi2_after, 1e-6);
+  // The standard deviations against the analytic Jacobian at the truth (priors of widths 4.8e8
+  // and 0.5, so the prior-width scaling is exercised): (J^T W J)^-1 with W = 1/s^2. The 5%
+  // steps' central-difference error is ~0.2% here; 2% is the tolerance.
+  const double E = y.value[0], q = y.value[1], k = truth[0], mu = truth[1];
+  Eigen::Matrix2d J;
+  J << 0.6 * E / k, 0.5 * E / (1 + 0.5 * mu), 0.05 * q / k, 0.7 * q / (0.2 + mu);
+  const Eigen::Vector2d s(0.05 * E, 0.05 * q);
+  const Eigen::Matrix2d W = s.cwiseInverse().cwiseAbs2().asDiagonal();
+  const Eigen::Matrix2d C = (J.transpose() * W * J).inverse();
+  EXPECT_NEAR(r.sd[0] / std::sqrt(C(0, 0)), 1.0, 0.02);
+  EXPECT_NEAR(r.sd[1] / std::sqrt(C(1, 1)), 1.0, 0.02);
 }
 
 // Targets with Gaussian noise of their stated sigma: the 95% interval of each parameter covers
@@ -99,13 +115,14 @@ TEST(Calibration, RefusesMoreFreeParametersThanTargets) {
       calibrate({{"a", 0, 1, 0.5}, {"b", 0, 1, 0.5}, {"c", 0, 1, 0.5}}, {{"y1", 1.0, 0.01}, {"y2", 1.0, 0.01}}, three);
   EXPECT_TRUE(r.refused);
   EXPECT_NE(r.reason.find("3 parameters are free but only 2 targets"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("fix 1 of 'a', 'b', 'c'"), std::string::npos) << r.reason;
 }
 
 TEST(Calibration, RefusesAParameterNoTargetDepends) {
   auto blind = [](const std::vector<double>& p) { return Prediction{{2 * p[0], 3 * p[0]}, {0, 0}}; };
   const CalibrationResult r = calibrate(unit_priors(), {{"y1", 1.0, 0.01}, {"y2", 1.5, 0.01}}, blind);
   EXPECT_TRUE(r.refused);
-  EXPECT_NE(r.reason.find("do not determine 'b'"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("no target responds to 'b'"), std::string::npos) << r.reason;
 }
 
 TEST(Calibration, RefusesAParameterDeterminedToLessThanHalfItsPrior) {
@@ -115,8 +132,38 @@ TEST(Calibration, RefusesAParameterDeterminedToLessThanHalfItsPrior) {
   };
   const CalibrationResult r = calibrate(unit_priors(), {{"y1", 0.5, 0.01}, {"y2", 1.0, 0.01}}, weak);
   EXPECT_TRUE(r.refused);
-  EXPECT_NE(r.reason.find("'b' is determined only to"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("determined only 'b' to"), std::string::npos) << r.reason;
   EXPECT_EQ(r.reason.find("'a'"), std::string::npos) << r.reason;
+}
+
+// The bound itself: b's sd is sigma / c in prior widths; 0.45 passes, 0.55 is refused.
+TEST(Calibration, TheHalfWidthBoundIsWhereItIsStated) {
+  for (const double sd : {0.45, 0.55}) {
+    const double c = 0.01 / sd;
+    auto model = [c](const std::vector<double>& p) { return Prediction{{p[0], c * p[1]}, {0, 0}}; };
+    const CalibrationResult r = calibrate(unit_priors(), {{"y1", 0.5, 0.01}, {"y2", c * 0.5, 0.01}}, model);
+    EXPECT_EQ(r.refused, sd > 0.5) << "sd " << sd << ": " << r.reason;
+    if (!r.refused) {
+      EXPECT_NEAR(r.sd[1], sd, 1e-9);
+    }
+  }
+}
+
+// A noisy model (an ensemble's se 0.05 on each prediction) in which b does nothing: its slopes
+// are noise (|difference| <= 2 sqrt(3) se over a 0.1 stencil, under 3 standard errors), so it is
+// refused; a's slopes (20, 30) stand far above their noise (0.71).
+TEST(Calibration, RefusesAParameterFittedOnlyToTheModelsNoise) {
+  auto noisy = [](const std::vector<double>& p) {
+    auto wiggle = [&](double phase) { return std::sqrt(3.0) * 0.05 * std::sin(1e4 * (p[0] + 7 * p[1]) + phase); };
+    return Prediction{{20 * p[0] + wiggle(0), 30 * p[0] + wiggle(1)}, {0.05, 0.05}};
+  };
+  const CalibrationResult r = calibrate(unit_priors(), {{"y1", 10, 0.1}, {"y2", 15, 0.1}}, noisy);
+  EXPECT_TRUE(r.refused);
+  EXPECT_NE(r.reason.find("no target responds to 'b' beyond the model's own noise"), std::string::npos) << r.reason;
+}
+
+TEST(Calibration, ATargetWithoutUncertaintyIsAnError) {
+  EXPECT_THROW(calibrate(unit_priors(), {{"y1", 1, 0.0}, {"y2", 1, 0.1}}, linear), std::invalid_argument);
 }
 
 TEST(Calibration, NoiseSizedStepsOnly) {
