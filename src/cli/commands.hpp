@@ -9,4 +9,5 @@ void add_ensemble_command(CLI::App& app);
 void add_summarize_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 void add_data_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 }

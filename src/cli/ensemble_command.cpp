@@ -57,7 +57,7 @@ int run(const EnsembleOptions& o, int rank, int size) {
     return 0;
   }
   const ensemble::StudyRun r = ensemble::run_study(
-      plan, {o.output, o.resume, {o.quiet, o.checkpoint_every, o.retry_failed, o.watchdog}}, MPI_COMM_WORLD);
+      plan, {o.output, "", o.resume, {o.quiet, o.checkpoint_every, o.retry_failed, o.watchdog}}, MPI_COMM_WORLD);
   using Ended = ensemble::StudyRun::Ended;
   if (rank != 0) return r.ended == Ended::finished ? 0 : r.ended == Ended::refused ? 2 : r.ended == Ended::stopped ? 6 : 4;
   switch (r.ended) {

@@ -10,7 +10,7 @@ StudyRun run_study(const StudyPlan& plan, const StudyRunOptions& o, MPI_Comm com
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   StudyRun out;
-  out.store_dir = store_dir_for(o.output);
+  out.store_dir = o.store.empty() ? store_dir_for(o.output) : o.store;
   long refuse = 0;
   if (rank == 0) {
     out.held = long(ReplicaStore(out.store_dir).finished().size());
@@ -50,6 +50,7 @@ StudyRun run_study(const StudyPlan& plan, const StudyRunOptions& o, MPI_Comm com
         }
       out.summary = summarize(plan, results, ids);
       write_study_file(o.output, plan, store, in_use, results, out.summary, out.report, size);
+      out.results = std::move(results);
     } catch (const std::exception& e) {
       out.message = e.what();
       written = 0;

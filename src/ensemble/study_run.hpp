@@ -14,6 +14,7 @@ namespace liq::ensemble {
 
 struct StudyRunOptions {
   std::string output = "study.h5";  // study file; replicas in <output>.replicas/
+  std::string store;                // "" = <output>.replicas/; a calibration's trials share one
   bool resume = false;              // keep the store's finished replicas (else refuse to touch them)
   EnsembleSettings settings;
 };
@@ -28,6 +29,7 @@ struct StudyRun {
   Ended ended = Ended::finished;
   EnsembleReport report;  // meaningful on rank 0
   StudySummary summary;   // rank 0, when finished
+  std::vector<std::vector<lab::ReplicaResult>> results;  // rank 0, when finished: per condition, in use
   std::string store_dir;
   long held = 0;        // refused: the finished replicas the store holds
   std::string message;  // not_written: the reason

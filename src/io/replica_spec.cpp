@@ -58,6 +58,46 @@ dem::ContactModelSpec read_contact(ConfigReader& parent, const std::string& key)
   return c;
 }
 
+// specimen.preparation_contact: slots or single parameters laid over the material's contact law
+// (a slot that names another law replaces it whole). The merged law is what the reader checks
+// and what the resolved config records, so a replica's id sees every change.
+dem::ContactModelSpec read_preparation_contact(ConfigReader& x, const dem::ContactModelSpec& material) {
+  const std::string key = "preparation_contact";
+  const YAML::Node over = x.node()[key];
+  if (!over.IsMap()) throw ConfigError(x.where(key) + ": must be a map of contact slots (normal, damping, tangential, rolling)");
+  const std::pair<const char*, const dem::LawSpec*> slots[] = {
+      {"normal", &material.normal}, {"damping", &material.damping}, {"tangential", &material.tangential},
+      {"rolling", &material.rolling}};
+  for (const auto& kv : over) {
+    const std::string k = kv.first.as<std::string>();
+    bool known = false;
+    for (const auto& [name, law] : slots) known = known || k == name;
+    if (!known) throw ConfigError(x.where(key) + ": unknown slot '" + k + "' (normal, damping, tangential, rolling)");
+  }
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const auto& [name, law] : slots) {
+    const YAML::Node o = over[name];
+    YAML::Node n(YAML::NodeType::Map);
+    if (o && o.IsMap() && o["law"] && o["law"].as<std::string>() != law->name) {
+      n = YAML::Clone(o);
+    } else {
+      n["law"] = law->name;
+      for (const auto& [k, v] : law->params.values) n[k] = v;
+      for (const auto& [k, v] : law->params.options) n[k] = v;
+      if (o && o.IsMap())
+        for (const auto& kv : o) n[kv.first.as<std::string>()] = YAML::Clone(kv.second);
+    }
+    merged[name] = n;
+  }
+  YAML::Node holder(YAML::NodeType::Map);
+  holder[key] = merged;
+  ConfigReader parent(holder, x.file(), "specimen", YAML::Node(YAML::NodeType::Map));
+  dem::ContactModelSpec c = read_contact(parent, key);
+  x.accept(key);
+  x.resolved()[key] = merged;
+  return c;
+}
+
 MaterialSpec read_material(ConfigReader& r) {
   MaterialSpec m;
   m.file = r.file();
@@ -191,6 +231,15 @@ ReplicaSpec read_replica_spec(const std::string& file, const std::vector<std::st
     sp.preparation = x.choice("preparation", {"friction", "radius_expansion"}, "friction");
     sp.seed = x.integer("seed", 0, (1L << 62), 1);
     sp.measurement_spheres = x.integer("measurement_spheres", 1, 64, 5);
+    if (x.has("preparation_contact")) sp.preparation_contact = read_preparation_contact(x, s.material.contact);
+    if (x.has("density_limits")) {
+      sp.density_limits = x.pairs("density_limits", closed(0.0, 10.0, ""), positive(""));
+      if (sp.density_limits.size() < 2) throw ConfigError(x.where("density_limits") + ": needs at least two rows [mu_prep, e]");
+      for (std::size_t k = 1; k < sp.density_limits.size(); ++k)
+        if (!(sp.density_limits[k].first > sp.density_limits[k - 1].first &&
+              sp.density_limits[k].second > sp.density_limits[k - 1].second))
+          throw ConfigError(x.where("density_limits") + ": rows must rise in both mu_prep and void ratio");
+    }
     x.finish();
   }
   {

@@ -2,6 +2,7 @@
 // A replica configuration (one virtual cyclic or monotonic triaxial test), typed and validated.
 // Parsed from YAML by read_replica_spec(); the keys, units and ranges are listed in README.md.
 // Units: SI (m, kg, s, Pa); stresses positive in compression.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +44,13 @@ struct SpecimenSpec {
   std::string preparation;          // "friction" | "radius_expansion"
   long seed = 1;
   long measurement_spheres = 5;
+  // The DEM density limits as a table [mu_prep, void ratio] instead of measuring them: a
+  // calibration freezes them while its trial points change the contact law, so every trial
+  // prepares the same packings at the same target void ratio (common random numbers).
+  std::vector<std::pair<double, double>> density_limits;
+  // The contact law the packing is prepared with (and its density limits measured with), the
+  // material's own from consolidation on: a calibration's trial points then shear one packing.
+  std::optional<dem::ContactModelSpec> preparation_contact;
 };
 
 struct ConsolidationSpec {

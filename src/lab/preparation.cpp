@@ -64,18 +64,38 @@ Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec
   return best;
 }
 
+// The material the packing is made with: the replica's, or its contact replaced by
+// specimen.preparation_contact (walls: the same springs, frictionless).
+io::MaterialSpec preparation_material(const io::ReplicaSpec& spec) {
+  io::MaterialSpec m = spec.material;
+  if (spec.specimen.preparation_contact) {
+    m.contact = *spec.specimen.preparation_contact;
+    m.wall_contact = m.contact;
+    m.wall_contact.tangential.params.values["mu"] = 0.0;
+  }
+  return m;
+}
+
 }  // namespace
 
 Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, ReplicaResult& res) {
-  const auto& m = spec.material;
+  const io::MaterialSpec m = preparation_material(spec);
   const auto& sp = spec.specimen;
   const double s3 = spec.consolidation.sigma3;
 
   // Relative density against the DEM material's own limits (cached).
   res.stage = "density limits";
-  g_log = &progress;
-  const DensityLimits limits = density_limits(m, sp, s3, spec.cache_dir, &log_line);
-  g_log = nullptr;
+  DensityLimits limits;
+  if (!sp.density_limits.empty()) {  // frozen by the config (a calibration's trial points)
+    limits.key = "frozen";
+    limits.table = sp.density_limits;
+    limits.e_min = limits.table.front().second;
+    limits.e_max = limits.table.back().second;
+  } else {
+    g_log = &progress;
+    limits = density_limits(m, sp, s3, spec.cache_dir, &log_line);
+    g_log = nullptr;
+  }
   res.e_min_dem = limits.e_min;
   res.e_max_dem = limits.e_max;
   res.e_min_lab = m.lab_e_min;
@@ -102,6 +122,9 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
                     std::to_string(kCoreParticlesMin) +
                     " its void ratio scatters too widely between packings for Dr to mean much: "
                     "lower specimen.size_scale");
+  if (sp.preparation_contact)  // consolidation and loading with the material's own law
+    specimen.cell->system().set_contact_models(dem::make_contact_model(spec.material.contact),
+                                               dem::make_contact_model(spec.material.wall_contact));
   res.stages.push_back({"preparation", specimen.steps, specimen.equilibrium});
   return specimen;
 }

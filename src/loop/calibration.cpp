@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,7 +57,8 @@ struct Problem {
 
   // Central differences in p over 2h, h = step_fraction prior widths; near a bound the stencil
   // shifts inside ([lo, lo + 2h]) rather than halving, so its baseline never drops below 2h.
-  // `sd` gets each slope's noise from the two points' standard errors, (se_a^2 + se_b^2)^0.5 /
+  // `sd` gets each slope's noise: from the per-packing slopes where the model gives samples
+  // (paired by packing), else from the two points' standard errors, (se_a^2 + se_b^2)^0.5 /
   // (b - a): an upper bound, since common random numbers correlate the two.
   std::vector<std::vector<double>> jacobian(const std::vector<double>& p, std::vector<std::vector<double>>* sd = nullptr) {
     const auto& P = *parameters;
@@ -72,10 +74,25 @@ struct Problem {
       const Prediction ya = evaluate(pa), yb = evaluate(pb);
       for (std::size_t i = 0; i < targets->size(); ++i) {
         J[i][j] = (yb.value[i] - ya.value[i]) / (b - a);
-        if (sd) (*sd)[i][j] = std::hypot(ya.se[i], yb.se[i]) / (b - a);
+        if (sd) (*sd)[i][j] = paired_sd(ya, yb, i).value_or(std::hypot(ya.se[i], yb.se[i])) / (b - a);
       }
     }
     return J;
+  }
+
+  // The se of the mean paired difference yb - ya of target i over the packings both points
+  // ran (>= 2), when the model gives per-packing samples.
+  static std::optional<double> paired_sd(const Prediction& ya, const Prediction& yb, std::size_t i) {
+    if (ya.samples.size() <= i || yb.samples.size() <= i || ya.samples[i].size() != yb.samples[i].size())
+      return std::nullopt;
+    std::vector<double> d;
+    for (std::size_t k = 0; k < ya.samples[i].size(); ++k)
+      if (std::isfinite(ya.samples[i][k]) && std::isfinite(yb.samples[i][k])) d.push_back(yb.samples[i][k] - ya.samples[i][k]);
+    if (d.size() < 2) return std::nullopt;
+    double m = 0, ss = 0;
+    for (double x : d) m += x / double(d.size());
+    for (double x : d) ss += (x - m) * (x - m);
+    return std::sqrt(ss / double(d.size() - 1) / double(d.size()));
   }
 
   std::vector<double> params_of(const gsl_vector* u) const {

@@ -44,6 +44,10 @@ struct Target {
 // exact model).
 struct Prediction {
   std::vector<double> value, se;
+  // Optional: each target's value per packing (NaN where that replica failed). Two points'
+  // samples of the same packings are paired (common random numbers), so a finite-difference
+  // slope's noise is the spread of the per-packing slopes, not the means' se combined.
+  std::vector<std::vector<double>> samples;
 };
 using ForwardModel = std::function<Prediction(const std::vector<double>& parameters)>;
 

@@ -1,0 +1,94 @@
+#pragma once
+// `liq calibrate` (issue 14, item 4): the free micro-parameters fitted to a measured monotonic
+// CU test's outcomes (initial modulus, peak q), the forward model being an ensemble of DEM
+// replicas at the test's state (its sigma'_3c and Dr) run through ensemble::run_study.
+//
+// Common random numbers: every trial point shears the same packings. The study's seeds do not
+// depend on the contact parameters, and what would still move the packing with them is frozen
+// during a fit: the contact law it is prepared with (specimen.preparation_contact) and the DEM
+// density limits that turn Dr into a void ratio (specimen.density_limits), both taken at the
+// fit's start point; from consolidation on each trial has its own law. At the solution the
+// material is run as it will be shipped (prepared with its own law, its own limits measured);
+// when that disagrees with the frozen fit (an outcome off by more than 2 combined se) the fit
+// is repeated from the solution with the preparation frozen there (at most max_rounds fits).
+//
+// Collective over comm: every rank runs the same fit on the same predictions (rank 0 reads the
+// replicas and broadcasts their means), so the ensemble's replicas spread over all ranks.
+#include <mpi.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "loop/calibration.hpp"
+
+namespace liq::loop {
+
+struct CuCalibrationRequest {
+  std::string measured, study, output = "calibration.h5";
+  std::string test;                   // the measured test's id ("" = its only lab monotonic_cu test)
+  std::vector<std::string> targets;   // outcome names ("" = peak_q and initial_modulus, where given)
+  std::vector<FreeParameter> free;    // replica config keys with their priors and start points
+  std::vector<std::string> fixed;     // `key=value` for every trial (after the study's own)
+  double default_cv = 0.10;           // a target's sd / value where the data set gives none
+  CalibrationOptions fit;
+  long max_rounds = 3;                // fits with re-measured density limits
+  long scan_points = 0;               // >= 5: the objective along each free direction at the solution
+  double scan_span = 0.2;             // the scan's half-span, in prior widths
+  long check_particles = 0;           // > 0: the solution run again at this periodic size
+  bool resume = false, quiet = false;
+  double watchdog = 1800;             // s, per replica (ensemble settings)
+  std::string command_line;           // recorded in the outputs
+};
+
+struct TargetRecord {
+  std::string name, unit;
+  double measured = 0, sigma = 0;
+  std::string sigma_source;  // "data set" or "default cv 0.1"
+  std::string provenance;
+};
+
+struct LimitsRound {
+  std::vector<double> parameters;                // where the limits were measured
+  std::vector<std::pair<double, double>> table;  // [mu_prep, e]
+  double e_target = 0;                           // the test's Dr as a void ratio
+};
+
+struct ScanPoint {
+  long parameter = 0;  // index into free
+  std::vector<double> parameters, value, se;
+  double chi2 = 0;
+};
+
+struct SizeCheck {
+  long particles = 0;
+  std::vector<double> value, se;        // per target, at the second size
+  std::vector<double> ratio, lo, hi;    // fit size / second size, 95% CI (independent ensembles)
+  long replicas = 0;
+};
+
+struct CuCalibrationOutcome {
+  enum class Ended { fitted, refused, stopped, failed };
+  Ended ended = Ended::fitted;
+  std::string message;  // refused / failed / stopped: why
+  CalibrationResult fit;                 // the last round's
+  std::vector<TargetRecord> targets;
+  std::vector<LimitsRound> rounds;       // one per fit, plus the consistency measurement
+  bool limits_consistent = false;  // the solution as shipped agrees with the frozen fit
+  std::vector<double> se_after;          // per target: the model's se at the solution (frozen)
+  std::vector<double> own_value, own_se; // per target: the solution prepared as shipped
+  std::vector<ScanPoint> scan;
+  std::vector<std::vector<double>> scan_roughness;  // [parameter][target]: rms off a quadratic / mean se
+  SizeCheck size_check;
+  long replicas_per_point = 0;
+  std::string material_file;             // written beside the HDF5 record (rank 0)
+  std::vector<Trial> trials;             // every round's, in order
+  std::vector<long> trial_round;
+};
+
+CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& request, MPI_Comm comm);
+
+// "KEY=LO:HI" or "KEY=LO:HI:START" (START defaults to the middle).
+FreeParameter parse_free_parameter(const std::string& text);
+
+}  // namespace liq::loop
