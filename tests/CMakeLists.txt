@@ -71,3 +71,8 @@ set_tests_properties(physics/energy_ledger_test PROPERTIES COST 110)
 set_tests_properties(physics/energy_conservation_test PROPERTIES COST 100)
 set_tests_properties(physics/drainage_test integration/monotonic_cu_test PROPERTIES COST 65)
 set_tests_properties(physics/consolidation_periodic_test PROPERTIES COST 40)
+# liq calibrate: the refusals in the everyday suite (~6 s); the recovery of a rolling friction
+# (~40 trials of 2 quick monotonic replicas under mpirun -np 2, ~4 min) is `long`.
+set_tests_properties(integration/calibrate_test PROPERTIES ENVIRONMENT "GTEST_FILTER=Calibrate.*")
+add_test(NAME integration/calibrate_recovery_long COMMAND integration_calibrate_test --gtest_filter=CalibrateLong.*)
+set_tests_properties(integration/calibrate_recovery_long PROPERTIES LABELS "integration;long" COST 300 TIMEOUT 2400)

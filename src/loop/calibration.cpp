@@ -241,7 +241,7 @@ CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const 
   int info = 0;
   int status = gsl_multifit_nlinear_init(u, &fdf, w);
   if (status == GSL_SUCCESS)
-    status = gsl_multifit_nlinear_driver(std::size_t(options.max_iterations), 1e-6, 1e-8, 0.0, nullptr, nullptr, &info, w);
+    status = gsl_multifit_nlinear_driver(std::size_t(options.max_iterations), options.x_tolerance, 1e-8, 0.0, nullptr, nullptr, &info, w);
   out.converged = status == GSL_SUCCESS;
   out.iterations = long(gsl_multifit_nlinear_niter(w));
   const std::vector<double> p = pr.params_of(gsl_multifit_nlinear_position(w));

@@ -55,6 +55,10 @@ struct CalibrationOptions {
   double step_fraction = 0.05;  // finite-difference step, in prior widths (>= 0.05)
   long max_iterations = 30;
   double max_sd_in_widths = 0.5;  // the ill-posed rule's bound
+  // Converged when a step moves every transformed parameter by less than this (relative; in
+  // the sin transform ~ half this in prior widths): a noisy model's steps far below its
+  // finite-difference step only chase noise, each at the cost of a new ensemble.
+  double x_tolerance = 1e-3;
 };
 
 struct Identifiability {

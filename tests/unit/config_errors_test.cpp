@@ -103,6 +103,29 @@ TEST(ConfigErrors, RelativeDensityOutsideZeroOne) {
   }
 }
 
+// The keys a calibration freezes the preparation with (liq calibrate).
+TEST(ConfigErrors, FrozenPreparationKeys) {
+  const std::string f = quick_with("relative_density: 0.4",
+                                   "relative_density: 0.4\n  density_limits: [[0, 0.45], [0.5, 0.44]]");
+  expect_all(error_of(f), {f + ":" + std::to_string(line_of(f, "density_limits")) + ":", "'specimen.density_limits'",
+                           "rise in both"});
+  expect_all(error_of(config_path("quick.yaml"), {"specimen.density_limits=[[0, 0.45]]"}),
+             {"(--set specimen.density_limits)", "at least two rows"});
+  expect_all(error_of(config_path("quick.yaml"), {"specimen.preparation_contact={roling: {mu_r: 0.1}}"}),
+             {"'specimen.preparation_contact'", "unknown slot 'roling'"});
+  // A parameter laid over the material's law is checked against that law.
+  expect_all(error_of(config_path("quick.yaml"), {"specimen.preparation_contact={rolling: {law: rrlinear}}"}),
+             {"preparation_contact", "mu_r"});
+  // Laid over the material's own law, a preparation friction changes the replica's inputs.
+  const auto a = io::read_replica_spec(config_path("quick.yaml"));
+  const auto b = io::read_replica_spec(config_path("quick.yaml"),
+                                       {"specimen.preparation_contact={rolling: {law: rrlinear, mu_r: 0.1}}"});
+  ASSERT_TRUE(b.specimen.preparation_contact.has_value());
+  EXPECT_EQ(b.specimen.preparation_contact->rolling.name, "rrlinear");
+  EXPECT_EQ(b.specimen.preparation_contact->normal.params.values, a.material.contact.normal.params.values);
+  EXPECT_NE(a.resolved_yaml, b.resolved_yaml);
+}
+
 TEST(ConfigErrors, NegativeFrequency) {
   const std::string f = quick_with("frequency: 1.0", "frequency: -2.0");
   expect_all(error_of(f), {f + ":" + std::to_string(line_of(f, "frequency")) + ":", "'loading.frequency'",
