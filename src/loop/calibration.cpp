@@ -1,6 +1,7 @@
 #include "loop/calibration.hpp"
 
 #include <gsl/gsl_blas.h>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <exception>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -39,7 +41,7 @@ struct Problem {
   const CalibrationOptions* options;
   std::vector<double> s;  // per target: sqrt(sigma^2 + se^2) at the start
   std::vector<Trial>* trials;
-  std::string error;
+  std::exception_ptr failure;  // the forward model's, rethrown once GSL's frames are left
 
   Prediction evaluate(const std::vector<double>& p) {
     Prediction y = (*model)(p);
@@ -73,16 +75,20 @@ struct Problem {
       pa[j] = a, pb[j] = b;
       const Prediction ya = evaluate(pa), yb = evaluate(pb);
       for (std::size_t i = 0; i < targets->size(); ++i) {
-        J[i][j] = (yb.value[i] - ya.value[i]) / (b - a);
-        if (sd) (*sd)[i][j] = paired_sd(ya, yb, i).value_or(std::hypot(ya.se[i], yb.se[i])) / (b - a);
+        // With paired samples the slope is the mean per-packing slope, over the packings both
+        // points ran (a replica failed at one point would add unpaired scatter to the means').
+        const auto paired = paired_difference(ya, yb, i);
+        J[i][j] = (paired ? paired->first : yb.value[i] - ya.value[i]) / (b - a);
+        if (sd) (*sd)[i][j] = (paired ? paired->second : std::hypot(ya.se[i], yb.se[i])) / (b - a);
       }
     }
     return J;
   }
 
-  // The se of the mean paired difference yb - ya of target i over the packings both points
+  // The mean paired difference yb - ya of target i and its se, over the packings both points
   // ran (>= 2), when the model gives per-packing samples.
-  static std::optional<double> paired_sd(const Prediction& ya, const Prediction& yb, std::size_t i) {
+  static std::optional<std::pair<double, double>> paired_difference(const Prediction& ya, const Prediction& yb,
+                                                                    std::size_t i) {
     if (ya.samples.size() <= i || yb.samples.size() <= i || ya.samples[i].size() != yb.samples[i].size())
       return std::nullopt;
     std::vector<double> d;
@@ -92,7 +98,7 @@ struct Problem {
     double m = 0, ss = 0;
     for (double x : d) m += x / double(d.size());
     for (double x : d) ss += (x - m) * (x - m);
-    return std::sqrt(ss / double(d.size() - 1) / double(d.size()));
+    return std::pair{m, std::sqrt(ss / double(d.size() - 1) / double(d.size()))};
   }
 
   std::vector<double> params_of(const gsl_vector* u) const {
@@ -109,8 +115,8 @@ int residual_f(const gsl_vector* u, void* data, gsl_vector* f) {
     for (std::size_t i = 0; i < y.value.size(); ++i)
       gsl_vector_set(f, i, (y.value[i] - (*pr->targets)[i].value) / pr->s[i]);
     return GSL_SUCCESS;
-  } catch (const std::exception& e) {
-    pr->error = e.what();
+  } catch (...) {
+    pr->failure = std::current_exception();
     return GSL_EBADFUNC;
   }
 }
@@ -124,8 +130,8 @@ int residual_df(const gsl_vector* u, void* data, gsl_matrix* J) {
       for (std::size_t j = 0; j < p.size(); ++j)
         gsl_matrix_set(J, i, j, Jp[i][j] / pr->s[i] * dp_du((*pr->parameters)[j], gsl_vector_get(u, j)));
     return GSL_SUCCESS;
-  } catch (const std::exception& e) {
-    pr->error = e.what();
+  } catch (...) {
+    pr->failure = std::current_exception();
     return GSL_EBADFUNC;
   }
 }
@@ -205,7 +211,7 @@ CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const 
     if (!(p.hi > p.lo) || p.start < p.lo || p.start > p.hi)
       throw std::invalid_argument("parameter '" + p.key + "': the prior needs lo < hi and the start inside it");
   CalibrationResult out;
-  Problem pr{&parameters, &targets, &model, &options, {}, &out.trials, ""};
+  Problem pr{&parameters, &targets, &model, &options, {}, &out.trials, nullptr};
   std::vector<double> p0;
   for (const auto& p : parameters) p0.push_back(p.start);
   const Prediction y0 = pr.evaluate(p0);
@@ -221,7 +227,7 @@ CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const 
   const auto J0 = pr.jacobian(p0, &J0_sd);
   const Identifiability at_start = identifiability(J0, pr.s, parameters, options.max_sd_in_widths, J0_sd);
   if (!at_start.ok) {
-    out.refused = true;
+    out.refused = out.ill_posed = true;
     out.reason = "at the start point: " + at_start.reason;
     return out;
   }
@@ -238,16 +244,27 @@ CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const 
   gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &gp, n, m);
   gsl_vector* u = gsl_vector_alloc(m);
   for (std::size_t j = 0; j < m; ++j) gsl_vector_set(u, j, to_u(parameters[j], p0[j]));
-  int info = 0;
+  // Iterated here rather than by gsl_multifit_nlinear_driver, whose step test is relative to
+  // |u| (about xtol^2 near the prior's middle): converged when an accepted step moves every
+  // parameter by less than x_tolerance of its prior width.
   int status = gsl_multifit_nlinear_init(u, &fdf, w);
-  if (status == GSL_SUCCESS)
-    status = gsl_multifit_nlinear_driver(std::size_t(options.max_iterations), options.x_tolerance, 1e-8, 0.0, nullptr, nullptr, &info, w);
-  out.converged = status == GSL_SUCCESS;
+  for (long k = 0; status == GSL_SUCCESS && k < options.max_iterations; ++k) {
+    const std::vector<double> before = pr.params_of(gsl_multifit_nlinear_position(w));
+    status = gsl_multifit_nlinear_iterate(w);
+    if (status != GSL_SUCCESS) break;
+    const std::vector<double> after = pr.params_of(gsl_multifit_nlinear_position(w));
+    double moved = 0;
+    for (std::size_t j = 0; j < m; ++j) moved = std::max(moved, std::abs(after[j] - before[j]) / width(parameters[j]));
+    if (moved < options.x_tolerance) {
+      out.converged = true;
+      break;
+    }
+  }
   out.iterations = long(gsl_multifit_nlinear_niter(w));
   const std::vector<double> p = pr.params_of(gsl_multifit_nlinear_position(w));
   gsl_vector_free(u);
   gsl_multifit_nlinear_free(w);
-  if (!pr.error.empty()) throw std::runtime_error("the forward model failed: " + pr.error);
+  if (pr.failure) std::rethrow_exception(pr.failure);
 
   const Prediction y = pr.evaluate(p);
   out.value = p;
@@ -275,14 +292,24 @@ CalibrationResult calibrate(const std::vector<FreeParameter>& parameters, const 
     out.reason = std::string("the minimiser did not converge (") + gsl_strerror(status) + " after " +
                  std::to_string(out.iterations) + " iterations): no intervals";
   } else if (!at_end.ok) {
-    out.refused = true;
+    out.refused = out.ill_posed = true;
     out.reason = "at the solution: " + at_end.reason;
   }
+  // A small ensemble's se is itself uncertain: the quantile is Student's t at the
+  // Welch-Satterthwaite degrees of freedom of the least determined target,
+  // nu_i = s_i^4 / (se_i^4 / (K_i - 1)) (the target's sigma taken as known), 1.96 without samples.
+  double nu = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n && i < y.samples.size(); ++i) {
+    long K = 0;
+    for (double x : y.samples[i]) K += std::isfinite(x);
+    if (K >= 2 && y.se[i] > 0) nu = std::min(nu, std::pow(pr.s[i], 4) / (std::pow(y.se[i], 4) / double(K - 1)));
+  }
+  out.quantile = std::isfinite(nu) ? gsl_cdf_tdist_Pinv(0.975, nu) : 1.959964;
   for (std::size_t j = 0; j < m; ++j) {
     const double sd = at_end.sd_in_widths[j] * width(parameters[j]);
     out.sd.push_back(sd);
-    out.lo95.push_back(std::max(parameters[j].lo, p[j] - 1.959964 * sd));
-    out.hi95.push_back(std::min(parameters[j].hi, p[j] + 1.959964 * sd));
+    out.lo95.push_back(std::max(parameters[j].lo, p[j] - out.quantile * sd));
+    out.hi95.push_back(std::min(parameters[j].hi, p[j] + out.quantile * sd));
   }
   return out;
 }

@@ -55,9 +55,9 @@ struct CalibrationOptions {
   double step_fraction = 0.05;  // finite-difference step, in prior widths (>= 0.05)
   long max_iterations = 30;
   double max_sd_in_widths = 0.5;  // the ill-posed rule's bound
-  // Converged when a step moves every transformed parameter by less than this (relative; in
-  // the sin transform ~ half this in prior widths): a noisy model's steps far below its
-  // finite-difference step only chase noise, each at the cost of a new ensemble.
+  // Converged when an accepted step moves every parameter by less than this many prior widths:
+  // a noisy model's steps far below its finite-difference step only chase noise, each at the
+  // cost of a new ensemble.
   double x_tolerance = 1e-3;
 };
 
@@ -73,7 +73,8 @@ struct Trial {
 };
 
 struct CalibrationResult {
-  bool refused = false;
+  bool refused = false;    // no intervals: ill-posed, or the minimiser did not converge
+  bool ill_posed = false;  // refused by the ill-posed rule (the reason names the parameter)
   std::string reason;
   std::vector<double> value, sd, lo95, hi95;  // per parameter; the interval clipped to the prior
   std::vector<double> before, after;          // predictions at the start and at the solution
@@ -82,6 +83,7 @@ struct CalibrationResult {
   std::vector<Trial> trials;                  // every forward evaluation, in order
   long iterations = 0;
   bool converged = false;
+  double quantile = 1.959964;  // of the 95% intervals: Student's t at the least determined target's dof
 };
 
 // The ill-posed rule on a Jacobian (rows: targets, columns: parameters) and the targets' s_i.

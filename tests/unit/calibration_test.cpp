@@ -172,5 +172,75 @@ TEST(Calibration, NoiseSizedStepsOnly) {
   EXPECT_THROW(calibrate(unit_priors(), {{"y1", 1, 0.1}, {"y2", 1, 0.1}}, linear, o), std::invalid_argument);
 }
 
+// An ensemble on common random numbers: each packing k adds the same offset c_k at every point
+// (a packing effect 20x the response), so the means' se is large but per-packing slopes are
+// exact. With samples the rule sees the slope; without them it must call it noise.
+Prediction shared_packings(const std::vector<double>& p, bool with_samples) {
+  const double offsets[4] = {-2.0, 0.5, 1.9, -0.4};
+  Prediction y;
+  std::vector<double> v;
+  double m = 0;
+  for (double c : offsets) v.push_back(0.1 * p[0] + c), m += v.back() / 4;
+  double ss = 0;
+  for (double x : v) ss += (x - m) * (x - m);
+  y.value = {m};
+  y.se = {std::sqrt(ss / 3 / 4)};
+  if (with_samples) y.samples = {v};
+  return y;
+}
+
+TEST(Calibration, PairedSamplesSeparateTheSlopeFromThePackingsScatter) {
+  const std::vector<FreeParameter> prior = {{"a", 0.0, 1.0, 0.5}};
+  const std::vector<Target> target = {{"y", shared_packings({0.3}, false).value[0], 0.005}};
+  const auto paired = [](const std::vector<double>& p) { return shared_packings(p, true); };
+  const auto unpaired = [](const std::vector<double>& p) { return shared_packings(p, false); };
+  const CalibrationResult without = calibrate(prior, target, unpaired);
+  EXPECT_TRUE(without.ill_posed) << without.reason;
+  EXPECT_NE(without.reason.find("no target responds to 'a'"), std::string::npos) << without.reason;
+  // With samples the slope passes the noise test; the means' se (0.95) still sets s, so the
+  // parameter stays undetermined at 0.1 per unit over a prior of 1: refused for its width.
+  const CalibrationResult with = calibrate(prior, target, paired);
+  EXPECT_TRUE(with.ill_posed);
+  EXPECT_EQ(with.reason.find("no target responds"), std::string::npos) << with.reason;
+  EXPECT_NE(with.reason.find("of its prior width"), std::string::npos) << with.reason;
+}
+
+// The intervals' quantile: Student's t at the Welch-Satterthwaite dof of the model's se.
+TEST(Calibration, SmallEnsemblesWidenTheIntervalsByStudentsT) {
+  const std::vector<FreeParameter> prior = {{"a", 0.0, 1.0, 0.5}};
+  // 4 packings, se 0.02 against sigma 0 (not allowed: tiny instead): nu ~ 3, t = 3.182.
+  const auto model = [](const std::vector<double>& p) {
+    Prediction y;
+    const double d[4] = {-0.02, 0.03, 0.02, -0.03};  // sd 0.0294, se 0.0147
+    std::vector<double> v;
+    for (double x : d) v.push_back(p[0] + x);
+    y.value = {p[0]};
+    y.se = {std::sqrt((0.0004 + 0.0009 + 0.0004 + 0.0009) / 3 / 4)};
+    y.samples = {v};
+    return y;
+  };
+  const CalibrationResult r = calibrate(prior, {{"y", 0.4, 1e-6}}, model);
+  ASSERT_FALSE(r.refused) << r.reason;
+  EXPECT_NEAR(r.value[0], 0.4, 1e-3);
+  EXPECT_NEAR(r.quantile, 3.182446, 1e-3);
+  EXPECT_NEAR(r.hi95[0] - r.lo95[0], 2 * 3.182446 * r.sd[0], 1e-6);
+  // Without samples (an exact model's se), the normal quantile.
+  const CalibrationResult e = calibrate(prior, {{"y", 0.4, 0.01}}, [](const std::vector<double>& p) {
+    return Prediction{{p[0]}, {0.0}, {}};
+  });
+  EXPECT_NEAR(e.quantile, 1.959964, 1e-6);
+}
+
+// A forward model's own exception (a stop request) leaves the fit as it was thrown.
+TEST(Calibration, TheForwardModelsExceptionReachesTheCaller) {
+  struct Stop {};
+  int calls = 0;
+  const auto model = [&](const std::vector<double>& p) {
+    if (++calls == 8) throw Stop{};
+    return Prediction{{2 * p[0]}, {0.0}, {}};
+  };
+  EXPECT_THROW(calibrate({{"a", 0.0, 1.0, 0.5}}, {{"y", 0.3, 0.01}}, model), Stop);
+}
+
 }  // namespace
 }  // namespace liq::loop
