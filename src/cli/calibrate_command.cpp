@@ -4,7 +4,8 @@
 // trial, then the fitted values with 95% intervals and the targets before and after; writes the
 // HDF5 record and, beside it, the calibrated material (cal.material.yaml).
 // Exit codes: 0 fitted, 2 bad input or refused (ill-posed: the parameter is named), 3 the fit
-// failed (no convergence, too few replicas), 6 stopped (resume with --resume).
+// failed (no convergence, too few replicas) or the material as shipped disagrees with it after
+// --max-rounds fits (the material is written, flagged), 6 stopped (resume with --resume).
 #include <mpi.h>
 
 #include <cstdio>
@@ -83,6 +84,7 @@ void report(const loop::CuCalibrationRequest& r, const loop::CuCalibrationOutcom
                   o.size_check.hi[i]);
     std::printf("\n");
   }
+  if (!o.after_fit.empty()) std::printf("after the fit: %s\n", o.after_fit.c_str());
   if (!o.material_file.empty()) std::printf("wrote %s and %s\n", r.output.c_str(), o.material_file.c_str());
 }
 
@@ -105,6 +107,7 @@ int run(CalibrateOptions& o, int rank) {
   }
   using Ended = loop::CuCalibrationOutcome::Ended;
   const int rc = out.ended == Ended::fitted ? 0 : out.ended == Ended::refused ? 2 : out.ended == Ended::stopped ? 6 : 3;
+  // (rank 0 alone knows whether the outputs could be written; the others' 0 does not mask it)
   if (rank != 0) return rc;
   report(r, out);
   if (rc) std::fprintf(stderr, "liq calibrate: %s%s\n", rc == 2 ? "refused: " : "", out.message.c_str());
@@ -156,11 +159,18 @@ void add_calibrate_command(CLI::App& app) {
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     auto& r = o->request;
+    // Every option that changes the fit (not --resume, -q or the watchdog).
+    char b[256];
     r.command_line = "liq calibrate --measured " + r.measured + " --study " + r.study;
     for (const auto& f : o->free) r.command_line += " --free " + f;
     for (const auto& s : r.fixed) r.command_line += " --set " + s;
     for (const auto& t : r.targets) r.command_line += " --target " + t;
     if (!r.test.empty()) r.command_line += " --test " + r.test;
+    std::snprintf(b, sizeof b, " --default-cv %g --step-fraction %g --max-iterations %ld --max-rounds %ld", r.default_cv,
+                  o->step_fraction, o->max_iterations, r.max_rounds);
+    r.command_line += b;
+    if (r.scan_points) r.command_line += " --scan " + std::to_string(r.scan_points) + " --scan-span " + std::to_string(r.scan_span);
+    if (r.check_particles) r.command_line += " --check-particles " + std::to_string(r.check_particles);
     r.command_line += " -o " + r.output;
     int rc = provided < MPI_THREAD_FUNNELED ? 5 : run(*o, rank);
     ensemble::sleeping_barrier(MPI_COMM_WORLD);

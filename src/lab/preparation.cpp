@@ -64,14 +64,28 @@ Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec
   return best;
 }
 
+bool same_law(const dem::LawSpec& a, const dem::LawSpec& b) {
+  return a.name == b.name && a.params.values == b.params.values && a.params.options == b.params.options;
+}
+
+// The walls a material without its own wall_contact gets: its particles' springs, frictionless.
+dem::ContactModelSpec frictionless(dem::ContactModelSpec c) {
+  c.tangential.params.values["mu"] = 0.0;
+  return c;
+}
+
 // The material the packing is made with: the replica's, or its contact replaced by
-// specimen.preparation_contact (walls: the same springs, frictionless).
+// specimen.preparation_contact. Walls the material derives from its contact follow the
+// preparation's; walls of its own (material.wall_contact) stay as they are.
 io::MaterialSpec preparation_material(const io::ReplicaSpec& spec) {
   io::MaterialSpec m = spec.material;
   if (spec.specimen.preparation_contact) {
+    const dem::ContactModelSpec derived = frictionless(m.contact);
+    const dem::ContactModelSpec& w = m.wall_contact;
+    const bool walls_derived = same_law(w.normal, derived.normal) && same_law(w.damping, derived.damping) &&
+                               same_law(w.tangential, derived.tangential) && same_law(w.rolling, derived.rolling);
     m.contact = *spec.specimen.preparation_contact;
-    m.wall_contact = m.contact;
-    m.wall_contact.tangential.params.values["mu"] = 0.0;
+    if (walls_derived) m.wall_contact = frictionless(m.contact);
   }
   return m;
 }

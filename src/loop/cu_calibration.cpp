@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -135,6 +136,9 @@ class Runner {
     if (plan.conditions.size() != 1)
       throw io::ConfigError(r_.study + ": a calibration study has one condition (its specimen, size and packings); "
                             "the measured test gives the state: remove its factors, conditions and sampling");
+    if (plan.study.precision.enabled)
+      throw io::ConfigError(r_.study + ": key 'precision': a calibration runs the same packings at every trial "
+                            "point (common random numbers); remove the precision target");
     if (plan.tasks.front().spec.loading.test != "monotonic")
       throw io::ConfigError(r_.study + ": key 'base': a calibration to CU outcomes needs a monotonic test "
                             "(loading.test: monotonic), not '" + plan.tasks.front().spec.loading.test + "'");
@@ -148,14 +152,20 @@ class Runner {
     const ensemble::StudyPlan plan = plan_at(p, false);
     const io::ReplicaSpec& spec = plan.tasks.front().spec;
     std::vector<double> flat;
+    std::string failure;
     if (!spec.specimen.density_limits.empty()) {  // the config gives them: nothing to measure
       for (const auto& [mu, e] : spec.specimen.density_limits) flat.insert(flat.end(), {mu, e});
     } else if (rank_ == 0) {
-      const lab::DensityLimits l =
-          lab::density_limits(spec.material, spec.specimen, spec.consolidation.sigma3, spec.cache_dir, log);
-      for (const auto& [mu, e] : l.table) flat.insert(flat.end(), {mu, e});
+      try {
+        const lab::DensityLimits l =
+            lab::density_limits(spec.material, spec.specimen, spec.consolidation.sigma3, spec.cache_dir, log);
+        for (const auto& [mu, e] : l.table) flat.insert(flat.end(), {mu, e});
+      } catch (const std::exception& e) {
+        failure = std::string("measuring the density limits: ") + e.what();
+      }
     }
     ensemble::sleeping_barrier(comm_);
+    if (const std::string why = shared(failure); !why.empty()) throw Failed{why};  // on every rank
     long n = long(flat.size());
     MPI_Bcast(&n, 1, MPI_LONG, 0, comm_);
     flat.resize(std::size_t(n));
@@ -171,7 +181,13 @@ class Runner {
                       long* replicas = nullptr, bool frozen = true) {
     const auto t0 = std::chrono::steady_clock::now();
     const ensemble::StudyPlan plan = plan_at(p, frozen && particles == 0, particles);
-    if (rank_ == 0) fs::create_directories(stem(r_.output) + ".trials");
+    std::string failure;
+    if (rank_ == 0) try {
+        fs::create_directories(stem(r_.output) + ".trials");
+      } catch (const std::exception& e) {
+        failure = e.what();
+      }
+    if (const std::string why = shared(failure); !why.empty()) throw Failed{label + ": " + why};
     ensemble::StudyRunOptions o;
     o.output = stem(r_.output) + ".trials/" + label + ".h5";
     o.store = ensemble::store_dir_for(r_.output);
@@ -234,6 +250,15 @@ class Runner {
       std::fflush(stdout);
     }
     return y;
+  }
+
+  // Rank 0's message on every rank ("" when none), so that all ranks throw together.
+  std::string shared(const std::string& message) const {
+    long n = rank_ == 0 ? long(message.size()) : 0;
+    MPI_Bcast(&n, 1, MPI_LONG, 0, comm_);
+    std::string out = rank_ == 0 ? message : std::string(std::size_t(n), ' ');
+    if (n > 0) MPI_Bcast(out.data(), int(n), MPI_CHAR, 0, comm_);
+    return out;
   }
 
   static std::string num17(double x) {
@@ -301,7 +326,7 @@ void write_record(const CuCalibrationRequest& r, const CuCalibrationOutcome& out
     root.attr("command", r.command_line);
     root.attr("measured", r.measured);
     root.attr("study", r.study);
-    const char* ended[] = {"fitted", "refused", "stopped", "failed"};
+    const char* ended[] = {"fitted", "refused", "stopped", "failed", "inconsistent"};
     root.attr("ended", std::string(ended[int(out.ended)]));
     root.attr("message", out.message);
     root.attr("converged", long(out.fit.converged));
@@ -312,6 +337,8 @@ void write_record(const CuCalibrationRequest& r, const CuCalibrationOutcome& out
     root.attr("limits_consistent", long(out.limits_consistent));
     root.attr("replicas_per_point", out.replicas_per_point);
     root.attr("material_file", out.material_file);
+    root.attr("after_fit", out.after_fit);
+    root.attr("quantile", out.fit.quantile);
     const auto P = r.free.size(), T = out.targets.size();
     {
       const io::H5Group g = root.create_group("free");
@@ -377,6 +404,14 @@ void write_record(const CuCalibrationRequest& r, const CuCalibrationOutcome& out
         rg.write("parameters", out.rounds[k].parameters, "as free/key");
         rg.attr("e_target", out.rounds[k].e_target);
       }
+      for (std::size_t k = 0; k < out.shipped_limits.size(); ++k) {
+        const io::H5Group rg = g.create_group("as_shipped_" + std::to_string(k + 1));
+        std::vector<double> t;
+        for (const auto& [mu, e] : out.shipped_limits[k].table) t.insert(t.end(), {mu, e});
+        rg.write_matrix("table", out.shipped_limits[k].table.size(), 2, t, "[mu_prep, void ratio]");
+        rg.write("parameters", out.shipped_limits[k].parameters, "as free/key");
+        rg.attr("e_target", out.shipped_limits[k].e_target);
+      }
     }
     if (!out.scan.empty()) {
       const io::H5Group g = root.create_group("scan");
@@ -412,13 +447,34 @@ void write_record(const CuCalibrationRequest& r, const CuCalibrationOutcome& out
   fs::rename(tmp, r.output);
 }
 
-// The base material with every material.* key of the study, the fixed keys and the fit.
+// Numbers as the shortest text that reads back the same (the resolved config keeps 17 digits).
+void tidy_numbers(YAML::Node n) {
+  if (n.IsMap()) {
+    for (auto kv : n) tidy_numbers(kv.second);
+  } else if (n.IsSequence()) {
+    for (auto v : n) tidy_numbers(v);
+  } else if (n.IsScalar()) {
+    const std::string t = n.Scalar();
+    char* end = nullptr;
+    const double x = std::strtod(t.c_str(), &end);
+    if (!t.empty() && end && *end == '\0' && t.find_first_not_of("0123456789+-.eE") == std::string::npos)
+      for (int digits = 6; digits <= 17; ++digits) {
+        char b[40];
+        std::snprintf(b, sizeof b, "%.*g", digits, x);
+        if (std::strtod(b, nullptr) == x) {
+          n = std::string(b);
+          break;
+        }
+      }
+  }
+}
+
+// The material exactly as the fitted point ran it as shipped: the resolved `material` of its
+// replicas (the study's material.* keys, --set and the fitted values all applied).
 std::string write_material(const CuCalibrationRequest& r, const Runner& runner, const CuCalibrationOutcome& out,
                            const io::ReplicaSpec& spec) {
-  YAML::Node root = YAML::LoadFile(spec.material.file);
-  const io::StudySpec s = runner.study_at(out.fit.value, false);
-  for (const auto& o : s.common)
-    if (o.rfind("material.", 0) == 0) io::apply_override(root, o.substr(9));
+  YAML::Node root = YAML::Clone(YAML::Load(runner.plan_at(out.fit.value, false).tasks.front().spec.resolved_yaml)["material"]);
+  tidy_numbers(root);
   std::string name = spec.material.name;
   if (name.size() < 11 || name.compare(name.size() - 11, 11, "_calibrated") != 0) name += "_calibrated";
   root["name"] = name;
@@ -435,11 +491,13 @@ std::string write_material(const CuCalibrationRequest& r, const Runner& runner, 
     const auto* d = outcome_def(out.targets[i].name);
     f << "#   " << out.targets[i].name << ": measured " << g6(out.targets[i].measured / d->scale) << " +- "
       << g6(out.targets[i].sigma / d->scale) << " " << d->show << "; model before " << g6(out.fit.before[i] / d->scale)
-      << ", after " << g6(out.fit.after[i] / d->scale) << " " << d->show << "\n";
+      << ", after " << g6(out.fit.after[i] / d->scale) << ", as shipped "
+      << (i < out.own_value.size() ? g6(out.own_value[i] / d->scale) + " +- " + g6(out.own_se[i] / d->scale) : "-")
+      << " " << d->show << "\n";
   }
   f << "#   chi2 " << g6(out.fit.chi2_before) << " -> " << g6(out.fit.chi2_after) << " (" << out.fit.dof
-    << " degrees of freedom); density limits " << (out.limits_consistent ? "consistent" : "NOT consistent")
-    << " at the solution\n";
+    << " degrees of freedom); as shipped " << (out.limits_consistent ? "consistent with" : "NOT consistent with")
+    << " the fit\n";
   YAML::Emitter e;
   e << root;
   f << e.c_str() << "\n";
@@ -512,6 +570,13 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
   if (const auto it = test.conditions.numbers.find("Dr"); it != test.conditions.numbers.end())
     runner.state().push_back("specimen.relative_density=" + g6(it->second.central()));
 
+  // Only a contact law's parameters keep the packings common: the preparation freezes those
+  // of sliding and rolling; anything else (damping, density, an effect) would prepare new ones.
+  for (const auto& p : r.free)
+    if (p.key.rfind("material.contact.", 0) != 0)
+      throw io::ConfigError("--free '" + p.key + "': liq calibrate frees contact-law parameters only "
+                            "(material.contact.<slot>.<parameter>): another key would change the packings "
+                            "between trial points");
   if (r.free.size() > targets.size()) {  // the ill-posed rule's first clause, before anything runs
     out.ended = CuCalibrationOutcome::Ended::refused;
     out.message = identifiability(std::vector<std::vector<double>>(targets.size(), std::vector<double>(r.free.size(), 0)),
@@ -535,6 +600,9 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
   for (const auto& p : r.free) start.push_back(p.start);
   const ensemble::StudyPlan first = runner.plan_at(start, false);  // every key checked before anything runs
   const io::ReplicaSpec spec0 = first.tasks.front().spec;
+  if (r.check_particles > 0 && spec0.specimen.geometry != "periodic")
+    throw io::ConfigError("--check-particles: the study's specimen is a " + spec0.specimen.geometry +
+                          "; a particle count is a periodic specimen's size");
   out.replicas_per_point = long(first.tasks.size());
   if (rank == 0 && !r.quiet) {
     std::printf("calibrating %zu parameter(s) to %s (test '%s'):", r.free.size(), r.measured.c_str(), test.id.c_str());
@@ -570,7 +638,7 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
       out.se_after = runner.evaluate(from, "solution_" + std::to_string(round)).se;
       // The solution as shipped: packings prepared with its own contact law and density limits.
       // Consistent when each outcome agrees with the frozen fit's within 2 combined se.
-      runner.measure_limits(from, log_line);  // once, on rank 0, before the replicas need them
+      out.shipped_limits.push_back(runner.measure_limits(from, log_line));  // on rank 0, before the replicas
       const Prediction own = runner.evaluate(from, "as_shipped_" + std::to_string(round), 0, nullptr, false);
       out.own_value = own.value;
       out.own_se = own.se;
@@ -582,14 +650,18 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
       if (rank == 0 && !r.quiet && round < r.max_rounds)
         std::printf("prepared with its own contact law and density limits the solution differs: fitting again from it\n");
     }
-    if (out.fit.refused) {
+    if (out.fit.ill_posed) {
       out.ended = CuCalibrationOutcome::Ended::refused;
       out.message = out.fit.reason;
-    } else if (!out.fit.converged) {
+    } else if (!out.fit.converged || out.fit.refused) {
       out.ended = CuCalibrationOutcome::Ended::failed;
-      out.message = "the fit did not converge in " + std::to_string(out.fit.iterations) + " iterations: " + out.fit.reason;
+      out.message = out.fit.reason;
+    } else if (!out.limits_consistent) {
+      out.ended = CuCalibrationOutcome::Ended::inconsistent;
+      out.message = "after " + std::to_string(out.rounds.size()) +
+                    " fit(s) the material as shipped still disagrees with the frozen fit (see 'as shipped')";
     }
-    if (out.ended == CuCalibrationOutcome::Ended::fitted) {
+    if (out.ended == CuCalibrationOutcome::Ended::fitted) try {
       if (r.scan_points >= 5) {
         for (std::size_t j = 0; j < r.free.size(); ++j) {
           std::vector<double> x, chi;
@@ -624,7 +696,8 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
           c.value.push_back(v.value[i]);
           c.se.push_back(v.se[i]);
           // ln ratio with the delta method's se: independent ensembles at the two sizes.
-          const double ra = out.fit.after[i], sa = out.se_after[i];
+          // Both as shipped: the fit size's own packings against the check size's.
+          const double ra = out.own_value[i], sa = out.own_se[i];
           const double lr = std::log(ra / v.value[i]);
           const double s = std::hypot(sa / ra, v.se[i] / v.value[i]);
           c.ratio.push_back(std::exp(lr));
@@ -632,6 +705,8 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
           c.hi.push_back(std::exp(lr + 1.96 * s));
         }
       }
+    } catch (const Failed& f) {  // the fit stands; what came after it is reported as missing
+      out.after_fit = f.why;
     }
   } catch (const Stopped& s) {
     out.ended = CuCalibrationOutcome::Ended::stopped;
@@ -645,10 +720,14 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
     out.ended = CuCalibrationOutcome::Ended::failed;
     out.message = e.what();
   }
-  if (rank == 0) {
-    if (out.ended == CuCalibrationOutcome::Ended::fitted) out.material_file = write_material(r, runner, out, spec0);
-    write_record(r, out);
-  }
+  if (rank == 0) try {  // rank 0 alone: the others wait at the barrier, whatever happens here
+      if (out.ended == CuCalibrationOutcome::Ended::fitted || out.ended == CuCalibrationOutcome::Ended::inconsistent)
+        out.material_file = write_material(r, runner, out, spec0);
+      write_record(r, out);
+    } catch (const std::exception& e) {
+      out.ended = CuCalibrationOutcome::Ended::failed;
+      out.message = std::string("cannot write the outputs: ") + e.what();
+    }
   ensemble::sleeping_barrier(comm);
   return out;
 }

@@ -68,12 +68,15 @@ struct SizeCheck {
 };
 
 struct CuCalibrationOutcome {
-  enum class Ended { fitted, refused, stopped, failed };
+  // inconsistent: fitted, but the material as shipped disagreed with the fit after max_rounds
+  enum class Ended { fitted, refused, stopped, failed, inconsistent };
   Ended ended = Ended::fitted;
   std::string message;  // refused / failed / stopped: why
   CalibrationResult fit;                 // the last round's
   std::vector<TargetRecord> targets;
-  std::vector<LimitsRound> rounds;       // one per fit, plus the consistency measurement
+  std::vector<LimitsRound> rounds;          // frozen for each fit
+  std::vector<LimitsRound> shipped_limits;  // measured at each fit's solution (the as-shipped check)
+  std::string after_fit;                    // why the scan or the size check is missing ("" = none)
   bool limits_consistent = false;  // the solution as shipped agrees with the frozen fit
   std::vector<double> se_after;          // per target: the model's se at the solution (frozen)
   std::vector<double> own_value, own_se; // per target: the solution prepared as shipped

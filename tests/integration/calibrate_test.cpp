@@ -167,6 +167,12 @@ TEST(Calibrate, RefusesBeforeAnythingRuns) {
   EXPECT_NE(read_file(bad).find("--free 'material.contact.normal.E_c=4e8:1e8': HI must exceed LO"), std::string::npos)
       << read_file(bad);
 
+  // A free key outside the contact law would prepare new packings at every trial point.
+  const std::string damping = (dir / "damping.log").string();
+  EXPECT_EQ(run(calibrate_argv(dir, {"--free", "material.local_damping=0.3:0.9", "--target", "initial_modulus"}), damping),
+            2);
+  EXPECT_NE(read_file(damping).find("contact-law parameters only"), std::string::npos) << read_file(damping);
+
   // A key no replica has: the config error, file and key, before anything runs.
   const std::string key = (dir / "key.log").string();
   EXPECT_EQ(run(calibrate_argv(dir, {"--free", "material.contact.normal.E_x=1e8:4e8", "--target", "initial_modulus"}), key),
