@@ -147,6 +147,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--check-particles", r.check_particles, "run the solution again at this periodic size (0: no)")
       ->check(CLI::Range(0L, 10000000L));
   cmd->add_option("-o,--output", r.output, "calibration HDF5 record; replicas in <output>.replicas/")->capture_default_str();
+  cmd->add_flag("--freeze-preparation", r.freeze_preparation,
+                "prepare every trial's packing with the start point's sliding and rolling law (one packing "
+                "sheared at every trial; the fit then describes that packing, not the material as shipped)");
   cmd->add_flag("--resume", r.resume, "reuse the finished replicas of an earlier run of this calibration");
   cmd->add_flag("-q,--quiet", r.quiet, "no trial lines");
   cmd->add_option("--watchdog", r.watchdog, "a replica that shows no progress this long (s) fails as hung")
@@ -171,6 +174,7 @@ void add_calibrate_command(CLI::App& app) {
     r.command_line += b;
     if (r.scan_points) r.command_line += " --scan " + std::to_string(r.scan_points) + " --scan-span " + std::to_string(r.scan_span);
     if (r.check_particles) r.command_line += " --check-particles " + std::to_string(r.check_particles);
+    if (r.freeze_preparation) r.command_line += " --freeze-preparation";
     r.command_line += " -o " + r.output;
     int rc = provided < MPI_THREAD_FUNNELED ? 5 : run(*o, rank);
     ensemble::sleeping_barrier(MPI_COMM_WORLD);

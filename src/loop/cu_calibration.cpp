@@ -622,7 +622,7 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
       // Frozen for this fit: the packing's preparation (contact law and density limits) at `from`.
       LimitsRound limits = runner.measure_limits(from, log_line);
       out.rounds.push_back(limits);
-      runner.freeze(limits.table, runner.contact_at(from));
+      runner.freeze(limits.table, r.freeze_preparation ? runner.contact_at(from) : std::string());
       std::vector<FreeParameter> params = r.free;
       for (std::size_t j = 0; j < params.size(); ++j) params[j].start = from[j];
       const long base = trial;
@@ -642,10 +642,11 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
       const Prediction own = runner.evaluate(from, "as_shipped_" + std::to_string(round), 0, nullptr, false);
       out.own_value = own.value;
       out.own_se = own.se;
+      // Consistent when what was frozen moved no prediction by more than its target's sigma (a
+      // relevance bound: a significance test would pass any bias with few packings).
       out.limits_consistent = true;
       for (std::size_t i = 0; i < targets.size(); ++i)
-        if (std::abs(own.value[i] - out.fit.after[i]) > 2 * std::hypot(own.se[i], out.se_after[i]))
-          out.limits_consistent = false;
+        if (std::abs(own.value[i] - out.fit.after[i]) > targets[i].sigma) out.limits_consistent = false;
       if (out.limits_consistent) break;
       if (rank == 0 && !r.quiet && round < r.max_rounds)
         std::printf("prepared with its own contact law and density limits the solution differs: fitting again from it\n");

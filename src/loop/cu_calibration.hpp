@@ -3,14 +3,19 @@
 // CU test's outcomes (initial modulus, peak q), the forward model being an ensemble of DEM
 // replicas at the test's state (its sigma'_3c and Dr) run through ensemble::run_study.
 //
-// Common random numbers: every trial point shears the same packings. The study's seeds do not
-// depend on the contact parameters, and what would still move the packing with them is frozen
-// during a fit: the contact law it is prepared with (specimen.preparation_contact) and the DEM
-// density limits that turn Dr into a void ratio (specimen.density_limits), both taken at the
-// fit's start point; from consolidation on each trial has its own law. At the solution the
-// material is run as it will be shipped (prepared with its own law, its own limits measured);
-// when that disagrees with the frozen fit (an outcome off by more than 2 combined se) the fit
-// is repeated from the solution with the preparation frozen there (at most max_rounds fits).
+// Common random numbers: every trial point starts from the study's seeds (which do not depend
+// on the contact parameters), and the DEM density limits that turn Dr into a void ratio are
+// frozen during a fit (specimen.density_limits, at its start point), so every trial prepares
+// its packing to the same void ratio. A parameter the preparation does not use (the sliding
+// friction, replaced there by mu_prep) then shears the very same packings; one it uses (a
+// stiffness, the rolling friction) prepares its own from the same seeds, and its slopes carry
+// that packing noise. With freeze_preparation the preparation's sliding and rolling law is
+// frozen too (specimen.preparation_contact) and every trial shears one packing: exact common
+// random numbers, but the fit then describes that packing, not the material as shipped (the
+// rolling friction's effect through the preparation, a looser packing at one Dr, can have the
+// other sign). At each solution the material is run as shipped (its own preparation, its own
+// limits measured); when a prediction moved by more than its target's sigma the fit is repeated
+// from the solution, frozen there (at most max_rounds fits; then `inconsistent`).
 //
 // Collective over comm: every rank runs the same fit on the same predictions (rank 0 reads the
 // replicas and broadcasts their means), so the ensemble's replicas spread over all ranks.
@@ -36,6 +41,7 @@ struct CuCalibrationRequest {
   long scan_points = 0;               // >= 5: the objective along each free direction at the solution
   double scan_span = 0.2;             // the scan's half-span, in prior widths
   long check_particles = 0;           // > 0: the solution run again at this periodic size
+  bool freeze_preparation = false;    // also freeze the preparation's sliding and rolling law
   bool resume = false, quiet = false;
   double watchdog = 1800;             // s, per replica (ensemble settings)
   std::string command_line;           // recorded in the outputs

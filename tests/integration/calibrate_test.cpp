@@ -77,7 +77,7 @@ TEST(CalibrateLong, RecoversARollingFrictionOnItsOwnPackings) {
   write_measured(dir, modulus);
 
   const std::vector<std::string> extra = {"--free", "material.contact.rolling.mu_r=0:0.2:0.1", "--target",
-                                          "initial_modulus", "--max-rounds", "1", "--set",
+                                          "initial_modulus", "--max-rounds", "1", "--freeze-preparation", "--set",
                                           "material.contact.rolling.law=rrlinear"};
   const std::string log = (dir / "cal.log").string();
   ASSERT_EQ(run(calibrate_argv(dir, extra), log), 0) << read_file(log);
