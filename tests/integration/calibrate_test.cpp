@@ -80,15 +80,20 @@ TEST(CalibrateLong, RecoversARollingFrictionOnItsOwnPackings) {
                                           "initial_modulus", "--max-rounds", "1", "--freeze-preparation", "--set",
                                           "material.contact.rolling.law=rrlinear"};
   const std::string log = (dir / "cal.log").string();
-  ASSERT_EQ(run(calibrate_argv(dir, extra), log), 0) << read_file(log);
+  // Exit 3, `inconsistent`: the fit describes the frozen packings, and the material as shipped
+  // (its packings prepared with mu_r 0.05, not 0.1) gives another modulus, beyond the target's
+  // sigma, with no round left to refit: what --freeze-preparation fits is that packing.
+  ASSERT_EQ(run(calibrate_argv(dir, extra), log), 3) << read_file(log);
   const std::string out = read_file(log);
+  EXPECT_NE(out.find("as shipped (prepared with its own contact law and density limits, NOT consistent"),
+            std::string::npos) << out;
 
   // Every trial printed, and the same trials in the record.
   const std::regex trial_line("trial_[0-9]+ +material\\.contact\\.rolling\\.mu_r=");
   const long printed = std::distance(std::sregex_iterator(out.begin(), out.end(), trial_line), std::sregex_iterator());
   const io::H5File rec = io::H5File::open_read((dir / "cal.h5").string());
   const io::H5Group root = rec.root();
-  EXPECT_EQ(root.attr_text("ended"), "fitted");
+  EXPECT_EQ(root.attr_text("ended"), "inconsistent");
   EXPECT_EQ(long(root.open_group("trials").read_doubles("chi2").size()), printed);
   EXPECT_GE(printed, 4);  // the start, its two stencil points, at least one step
 
