@@ -396,22 +396,17 @@ void write_record(const CuCalibrationRequest& r, const CuCalibrationOutcome& out
     }
     {
       const io::H5Group g = root.create_group("density_limits");
-      for (std::size_t k = 0; k < out.rounds.size(); ++k) {
-        const io::H5Group rg = g.create_group("round_" + std::to_string(k + 1));
+      const auto put = [&g](const std::string& name, const LimitsRound& l) {
+        const io::H5Group rg = g.create_group(name);
         std::vector<double> t;
-        for (const auto& [mu, e] : out.rounds[k].table) t.insert(t.end(), {mu, e});
-        rg.write_matrix("table", out.rounds[k].table.size(), 2, t, "[mu_prep, void ratio]");
-        rg.write("parameters", out.rounds[k].parameters, "as free/key");
-        rg.attr("e_target", out.rounds[k].e_target);
-      }
-      for (std::size_t k = 0; k < out.shipped_limits.size(); ++k) {
-        const io::H5Group rg = g.create_group("as_shipped_" + std::to_string(k + 1));
-        std::vector<double> t;
-        for (const auto& [mu, e] : out.shipped_limits[k].table) t.insert(t.end(), {mu, e});
-        rg.write_matrix("table", out.shipped_limits[k].table.size(), 2, t, "[mu_prep, void ratio]");
-        rg.write("parameters", out.shipped_limits[k].parameters, "as free/key");
-        rg.attr("e_target", out.shipped_limits[k].e_target);
-      }
+        for (const auto& [mu, e] : l.table) t.insert(t.end(), {mu, e});
+        rg.write_matrix("table", l.table.size(), 2, t, "[mu_prep, void ratio]");
+        rg.write("parameters", l.parameters, "as free/key");
+        rg.attr("e_target", l.e_target);
+      };
+      for (std::size_t k = 0; k < out.rounds.size(); ++k) put("round_" + std::to_string(k + 1), out.rounds[k]);
+      for (std::size_t k = 0; k < out.shipped_limits.size(); ++k)
+        put("as_shipped_" + std::to_string(k + 1), out.shipped_limits[k]);
     }
     if (!out.scan.empty()) {
       const io::H5Group g = root.create_group("scan");
