@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "ensemble/identity.hpp"
 #include "io/config_reader.hpp"
 #include "io/replica_spec.hpp"
 #include "lab/replica.hpp"
@@ -132,6 +133,16 @@ int run(const RunOptions& o) {
     spec = io::read_replica_spec(o.config, o.overrides);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "liq run: %s\n", e.what());
+    return 2;
+  }
+  // A replica process resolves its config again from the files its study named; the id it
+  // seals under is what the study's plan resolved. Should a file have changed in between, the
+  // result would be stored under the id of other inputs: refuse instead.
+  if (!o.seal_id.empty() && ensemble::replica_id(spec) != o.seal_id) {
+    std::fprintf(stderr,
+                 "liq run: %s with these --set keys resolves to replica %s, not %s, the id its study planned: "
+                 "a config or material file changed since the study started; rerun the study\n",
+                 o.config.c_str(), ensemble::replica_id(spec).c_str(), o.seal_id.c_str());
     return 2;
   }
   StderrProgress progress(o.quiet);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -41,6 +42,19 @@ TEST(ExitCodes, AFailedReplicaIsThree) {
   EXPECT_EQ(exit_code("run " + std::string(LIQ_SOURCE_DIR) + "/configs/quick.yaml --set timestep.dt=1.0 -o " + out +
                       " --set cache_dir=" + std::string(LIQ_BINARY_DIR) + "/test-cache"),
             3);
+}
+
+TEST(ExitCodes, AReplicaWhoseInputsChangedSincePlanningIsTwo) {
+  // A study's replica process seals its file under the id the plan resolved; a config that now
+  // resolves to another id (a file edited mid-study) is refused before anything runs, so no
+  // file is stored under the wrong inputs' id. (The ensemble tests pass only while the ids of
+  // unchanged inputs agree.)
+  const std::string out = std::string(LIQ_BINARY_DIR) + "/test-exit-codes-stale.h5";
+  std::remove(out.c_str());
+  EXPECT_EQ(exit_code("run " + std::string(LIQ_SOURCE_DIR) + "/configs/quick.yaml --seal-id 0123456789abcdef -o " +
+                      out + " --set cache_dir=" + std::string(LIQ_BINARY_DIR) + "/test-cache"),
+            2);
+  EXPECT_NE(std::system(("test -e " + out).c_str()), 0) << out << " was written";
 }
 
 TEST(ExitCodes, HelpAndVersionAreZero) {
