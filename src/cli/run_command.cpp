@@ -22,6 +22,7 @@
 #include "io/replica_spec.hpp"
 #include "lab/replica.hpp"
 #include "lab/replica_file.hpp"
+#include "lab/stage_cost.hpp"
 #include "lab/stop_request.hpp"
 
 namespace liq::cli {
@@ -153,6 +154,7 @@ int run(const RunOptions& o) {
     r = lab::run_replica(spec, progress, checkpoints);
   }
   progress.end_line();
+  if (!o.quiet && r.status != "interrupted") std::fprintf(stderr, "%s\n", lab::cost_line(r).c_str());
   if (r.status == "interrupted") {
     std::fprintf(stderr, "liq run: %s; to continue, run the same command with --resume\n", r.reason.c_str());
     return 6;

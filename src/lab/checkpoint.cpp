@@ -132,6 +132,17 @@ void checkpoint_result(dem::StateArchive& a, ReplicaResult& r) {
     a.value("stage/" + std::to_string(k) + "/steps", r.stages[k].steps);
     a.value("stage/" + std::to_string(k) + "/equilibrium", r.stages[k].equilibrium);
   }
+  long costs = long(r.cost.size());
+  a.value("costs", costs);
+  r.cost.resize(std::size_t(costs));
+  for (std::size_t k = 0; k < r.cost.size(); ++k) {
+    const std::string c = "cost/" + std::to_string(k) + "/";
+    a.text(c + "stage", r.cost[k].stage);
+    a.value(c + "steps", r.cost[k].steps);
+    a.value(c + "wall_seconds", r.cost[k].wall_seconds);
+    a.value(c + "attempts", r.cost[k].attempts);
+    a.value(c + "first_step", r.cost[k].first_step);
+  }
   a.values("series", r.series);
   a.values("extrema", r.extrema);
 }

@@ -83,6 +83,7 @@ DensityLimits density_limits(const io::MaterialSpec& m, const io::SpecimenSpec& 
   for (double mu : kMu) {
     const Specimen sp = prepare_by_friction(m, s, n, sigma3, mu, kReferenceSeed, ServoSettings{});
     out.table.emplace_back(mu, sp.void_ratio);
+    out.measured_steps += sp.steps;
     if (log) {
       std::ostringstream line;
       line << "density limits: mu_prep " << mu << " -> e " << sp.void_ratio << " (" << sp.steps

@@ -18,6 +18,7 @@ struct DensityLimits {
   std::string key;  // fingerprint of the inputs
   double e_min = 0, e_max = 0;
   std::vector<std::pair<double, double>> table;  // (mu_prep, e), increasing in both
+  long measured_steps = 0;  // DEM steps spent measuring them now (0: from the cache or frozen)
   double void_ratio(double relative_density) const { return e_max - relative_density * (e_max - e_min); }
   double relative_density(double e) const { return (e_max - e) / (e_max - e_min); }
   double mu_for_void_ratio(double e) const;  // inverse of the table, clamped

@@ -4,6 +4,7 @@
 
 #include "lab/density_limits.hpp"
 #include "lab/specimen.hpp"
+#include "lab/stage_cost.hpp"
 #include "lab/stages.hpp"
 
 namespace liq::lab {
@@ -61,6 +62,7 @@ Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec
     aim -= error;
   }
   best.steps = steps;
+  best.attempts = int(tried.size());
   return best;
 }
 
@@ -99,6 +101,7 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
 
   // Relative density against the DEM material's own limits (cached).
   res.stage = "density limits";
+  const auto t0 = CostClock::now();
   DensityLimits limits;
   if (!sp.density_limits.empty()) {  // frozen by the config (a calibration's trial points)
     limits.key = "frozen";
@@ -110,6 +113,7 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
     limits = density_limits(m, sp, s3, spec.cache_dir, &log_line);
     g_log = nullptr;
   }
+  res.cost.push_back({"density limits", limits.measured_steps, seconds_since(t0)});
   res.e_min_dem = limits.e_min;
   res.e_max_dem = limits.e_max;
   res.e_min_lab = m.lab_e_min;
@@ -119,11 +123,13 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
   res.particles = particle_count(m, sp, e_target);
 
   res.stage = "preparation";
+  const auto t1 = CostClock::now();
   Specimen specimen =
       sp.preparation == "friction"
           ? prepare_at_void_ratio(m, sp, res.particles, s3, limits, e_target, progress)
           : prepare_by_radius_expansion(m, sp, res.particles, s3, e_target, std::uint64_t(sp.seed),
                                         ServoSettings{});
+  res.cost.push_back({"preparation", specimen.steps, seconds_since(t1), specimen.attempts});
   res.d50 = specimen.d50;
   res.mu_prep = specimen.mu_prep;
   res.e_reached = specimen.void_ratio;

@@ -10,6 +10,7 @@
 #include "io/config_reader.hpp"
 #include "lab/checkpoint.hpp"
 #include "lab/specimen.hpp"
+#include "lab/stage_cost.hpp"
 #include "lab/stages.hpp"
 #include "lab/stop_request.hpp"
 #include "measure/packing_digest.hpp"
@@ -29,16 +30,17 @@ TimeScale stages_before_loading(const io::ReplicaSpec& spec, LabContext& ctx, Tr
   auto& res = ctx.result;
   auto& sys = cell.system();
   res.stage = "consolidation";
-  consolidate(ctx);
+  timed_stage(res, "consolidation", sys, [&] { consolidate(ctx); });
   sys.reset_ledger();  // preparation (friction change) injects energy no term records
   res.stage = "static shear";
-  apply_static_shear(ctx);
+  timed_stage(res, "static shear", sys, [&] { apply_static_shear(ctx); });
 
   const auto& L = spec.loading;
   const double s3 = spec.consolidation.sigma3;
   const double amplitude = L.test == "cyclic" ? std::max(L.amplitude, 0.01 * s3) : 0.01 * s3;
   res.stage = "time scaling";
-  const TimeScale ts = measure_time_scale(ctx, amplitude);
+  TimeScale ts;
+  timed_stage(res, "time scaling", sys, [&] { ts = measure_time_scale(ctx, amplitude); });
   res.modulus = ts.modulus;
   res.T1 = ts.T1;
   res.T_sim = ts.T_sim;
@@ -114,10 +116,12 @@ void run(const io::ReplicaSpec& spec, Progress& progress, Checkpoints& checkpoin
                   " has a law outside the lane lists (src/dem/models/lane_laws.hpp): its pairs run "
                   "one contact at a time, a few times slower");
   res.stage = spec.loading.test == "cyclic" ? "cyclic loading" : "monotonic loading";
+  if (!resumed) open_loading_cost(res, res.stage, sys.steps());  // else it came with the checkpoint
   if (spec.loading.test == "cyclic")
     run_cyclic(ctx, ts, checkpoints, resumed ? &*resumed : nullptr);
   else
     run_monotonic(ctx, ts);
+  close_loading_cost(res, sys.steps());
 
   const auto l = sys.ledger();
   res.ledger_error = l.boundary_work_abs > 0 ? std::abs(l.balance_error()) / l.boundary_work_abs : 0;
@@ -145,6 +149,7 @@ ReplicaResult run_replica(const io::ReplicaSpec& spec, Progress& progress,
   }
   res.wall_seconds = checkpoints.seconds_before() +
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  settle_loading_wall(res);
   return res;
 }
 

@@ -19,6 +19,15 @@ struct StageCheck {
   Equilibrium equilibrium;
 };
 
+// Where a replica's time goes: one entry per stage, in order (stage_cost.hpp).
+struct StageCost {
+  std::string stage;
+  long steps = 0;           // DEM steps (preparation: of every attempt)
+  double wall_seconds = 0;  // the loading stage's: the replica's time not in earlier stages
+  long attempts = 1;        // preparations made (preparation only)
+  long first_step = 0;      // the system's step count when the stage began (the loading stage's steps)
+};
+
 struct ReplicaResult {
   // "ok", "failed" (never a fake result) or "interrupted" (stopped on request, after its
   // checkpoint if it had reached one: not a result, never stored)
@@ -45,6 +54,7 @@ struct ReplicaResult {
   double sigma3c = 0;    // Pa, lateral effective stress at the start of loading (ru's base)
   double du_static = 0;  // Pa, pore pressure of an undrained static deviator
   std::vector<StageCheck> stages;
+  std::vector<StageCost> cost;
   // Time scaling (DESIGN.md section 4).
   double modulus = 0;           // Pa, undrained axial modulus from the step test
   double T1 = 0, T_sim = 0;     // s, specimen's axial period; simulated loading period

@@ -122,6 +122,19 @@ void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, co
       g.attr("unbalanced_ratio", s.equilibrium.unbalanced_ratio);
       g.attr("kinetic_energy", s.equilibrium.kinetic);
     }
+    const io::H5Group cost = root.create_group("cost");
+    for (std::size_t k = 0; k < res.cost.size(); ++k) {
+      const StageCost& c = res.cost[k];
+      char key[32];
+      std::snprintf(key, sizeof key, "%02zu_", k);
+      std::string name = c.stage;
+      for (char& ch : name) if (ch == ' ') ch = '_';
+      const io::H5Group g = cost.create_group(key + name);
+      g.attr("stage", c.stage);
+      g.attr("steps", c.steps);
+      g.attr("wall_seconds", c.wall_seconds);
+      g.attr("attempts", c.attempts);
+    }
     write_records(root.create_group("series"), res.series);
     write_records(root.create_group("extrema"), res.extrema);
     file.flush();
@@ -156,6 +169,14 @@ ReplicaResult read_replica_file(const std::string& path) {
     s.equilibrium.unbalanced_ratio = g.attr_double("unbalanced_ratio");
     s.equilibrium.kinetic = g.attr_double("kinetic_energy");
     res.stages.push_back(s);
+  }
+  if (root.has("cost")) {  // files before the cost breakdown have none
+    const io::H5Group cost = root.open_group("cost");
+    for (const std::string& name : cost.children()) {
+      const io::H5Group g = cost.open_group(name);
+      res.cost.push_back({g.attr_text("stage"), g.attr_long("steps"), g.attr_double("wall_seconds"),
+                          g.attr_long("attempts")});
+    }
   }
   res.series = read_records(root.open_group("series"));
   res.extrema = read_records(root.open_group("extrema"));

@@ -25,6 +25,7 @@ struct Specimen {
   double void_ratio = 0;   // at the end of preparation
   double mu_prep = 0;
   long steps = 0;
+  int attempts = 1;  // preparations made to reach the target Dr (the closest is kept)
   Equilibrium equilibrium;
 };
 

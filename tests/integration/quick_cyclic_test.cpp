@@ -209,6 +209,36 @@ TEST(QuickCyclic, WritesVtkSnapshotsAndSeries) {
 // waveform clock on T_1 instead of T_sim, no slow-down) breaks it: d_sigma 773 Pa at cycle 3.75,
 // where this run has at most 464 Pa, at cycle 1.75, the last trough before ru reaches 0.95. The
 // unbalanced-force ratio and the inertial number are printed beside it.
+TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
+  const auto& run = quick_run();
+  const auto& cost = run.result.cost;
+  const std::vector<std::string> stages = {"density limits", "preparation", "consolidation", "static shear",
+                                           "time scaling", "cyclic loading"};
+  ASSERT_EQ(cost.size(), stages.size());
+  double wall = 0;
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    EXPECT_EQ(cost[k].stage, stages[k]);
+    EXPECT_GE(cost[k].wall_seconds, 0.0);
+    wall += cost[k].wall_seconds;
+  }
+  // The loading stage ran cycles_run cycles of steps_per_cycle steps (more where the physical
+  // clock slowed, by up to 1/clock_min): its steps are counted, not the replica's.
+  const auto& r = run.result;
+  const double nominal = r.cycles_run * r.steps_per_cycle;
+  EXPECT_GE(double(cost.back().steps), nominal - 2);
+  EXPECT_LE(double(cost.back().steps), nominal / r.clock_min + 2);
+  // The preparation's steps are the preparation stage's of /stages, every attempt included.
+  EXPECT_EQ(cost[1].steps, r.stages.front().steps);
+  EXPECT_GE(cost[1].attempts, 1);
+  EXPECT_GT(cost[2].steps, 0) << "consolidation";
+  EXPECT_GT(cost[4].steps, 0) << "time scaling";
+  EXPECT_NEAR(wall, r.wall_seconds, 1e-9 * r.wall_seconds);
+  // The same figures on stderr.
+  EXPECT_NE(run.stdout_text.find("cost: density limits 0 steps"), std::string::npos) << "cached in the test cache";
+  EXPECT_NE(run.stdout_text.find("cyclic loading " + std::to_string(cost.back().steps) + " steps"), std::string::npos)
+      << run.stdout_text;
+}
+
 TEST(QuickCyclic, ReportsResolutionAndCost) {
   const auto& res = quick_run().result;
   const double sigma_d = quick_spec().loading.amplitude;

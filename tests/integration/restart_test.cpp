@@ -61,6 +61,11 @@ Finished finished(const std::string& out, const std::string& log) {
     const double x = r.attr_double(name);
     f.records["/result/" + name] = std::string(reinterpret_cast<const char*>(&x), sizeof x);
   }
+  // The cost breakdown's stages and steps (a resumed replica's count both runs; the loading
+  // stage's steps need its first step from the checkpoint).
+  const io::H5Group cost = io::H5File::open_read(out).root().open_group("cost");
+  for (const std::string& g : cost.children())
+    f.records["/cost/" + g] = std::to_string(cost.open_group(g).attr_long("steps"));
   return f;
 }
 
