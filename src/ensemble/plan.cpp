@@ -53,26 +53,50 @@ double expected_cost(const io::ReplicaSpec& r) {
 StudyPlan make_plan(const io::StudySpec& s) {
   StudyPlan plan;
   plan.study = s;
-  // Each factor level and the common keys alone first: an error then names its own line.
-  resolve(s, s.common, s.common_where, "");
-  for (const auto& f : s.factors)
-    for (const auto& level : f.levels) {
-      auto o = s.common;
-      o.push_back(f.key + "=" + level);
-      resolve(s, o, f.where, "level '" + level + "'");
-    }
   std::vector<std::vector<double>> samples;
-  if (!s.design.empty()) {
+  if (!s.design.empty())
     samples = draw_samples(s.design, s.samples, s.parameters, stats::hash64("sampling " + std::to_string(s.sampling_seed)));
-    for (std::size_t j = 0; j < s.parameters.size(); ++j) {
-      auto o = s.common;
-      o.push_back(s.parameters[j].key + "=" + num(samples[0][j]));
-      resolve(s, o, s.parameters[j].where, "sample 1 = " + num(samples[0][j]));
+  // Each factor level and the common keys alone first: an error then names its own line. A
+  // common key that is whole only with a factor's (a law set for every replica whose parameter
+  // is a factor) is checked with the first level of every factor, sample and listed item, and
+  // each level then with the others' first ones.
+  std::vector<std::string> firsts;
+  for (const auto& f : s.factors) firsts.push_back(f.key + "=" + f.levels.front());
+  for (std::size_t j = 0; j < s.parameters.size(); ++j) firsts.push_back(s.parameters[j].key + "=" + num(samples[0][j]));
+  const std::size_t unlisted = firsts.size();
+  if (!s.listed.empty())
+    for (const auto& [k, v] : s.listed.front()) firsts.push_back(k + "=" + v);
+  bool common_alone = true;
+  try {
+    resolve(s, s.common, s.common_where, "");
+  } catch (const io::ConfigError&) {
+    if (firsts.empty()) throw;
+    auto o = s.common;
+    o.insert(o.end(), firsts.begin(), firsts.end());
+    try {
+      io::read_replica_spec(s.base, o);
+    } catch (const io::ConfigError&) {
+      resolve(s, s.common, s.common_where, "");  // the common keys' own error
     }
+    common_alone = false;
   }
+  // The common keys, with the other varied keys' first values when they need them, and one more.
+  auto with = [&](const std::string& key, const std::string& value) {
+    auto o = s.common;
+    if (!common_alone)
+      for (const auto& kv : firsts)
+        if (kv.rfind(key + "=", 0) != 0) o.push_back(kv);
+    o.push_back(key + "=" + value);
+    return o;
+  };
+  for (const auto& f : s.factors)
+    for (const auto& level : f.levels) resolve(s, with(f.key, level), f.where, "level '" + level + "'");
+  for (std::size_t j = 0; j < s.parameters.size(); ++j)
+    resolve(s, with(s.parameters[j].key, num(samples[0][j])), s.parameters[j].where, "sample 1 = " + num(samples[0][j]));
 
   for (std::size_t i = 0; i < s.listed.size(); ++i) {
     auto o = s.common;
+    if (!common_alone) o.insert(o.end(), firsts.begin(), firsts.begin() + long(unlisted));
     for (const auto& [k, v] : s.listed[i]) o.push_back(k + "=" + v);
     resolve(s, o, s.listed_where, "item " + std::to_string(i + 1));
   }

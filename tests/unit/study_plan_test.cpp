@@ -10,6 +10,7 @@
 #include "ensemble/identity.hpp"
 #include "ensemble/plan.hpp"
 #include "ensemble/sampling.hpp"
+#include "io/config_reader.hpp"
 #include "io/study_spec.hpp"
 #include "support/lab_fixtures.hpp"
 
@@ -84,6 +85,36 @@ TEST(StudyPlan, FrequencyEntersTheIdWhenAPartReadsTheClock) {
     EXPECT_NE(drag[0], drag[1]) << test;
     EXPECT_NE(drag[1], drag[2]) << test;
     EXPECT_NE(drag[0], off[0]) << test << ": the effect enters the id";
+  }
+}
+
+TEST(StudyPlan, ACommonLawWhoseParameterIsAFactorPlans) {
+  // rrlinear needs mu_r: set for every replica, its mu_r a factor. The common keys alone are
+  // not a whole config, with a level they are.
+  const auto plan = plan_of(
+      "packings: 1\nset:\n  material.contact.rolling.law: rrlinear\nfactors:\n"
+      "  material.contact.rolling.mu_r: [0.03, 0.06]\n  loading.amplitude: [30.0e3, 40.0e3]\n");
+  ASSERT_EQ(plan.conditions.size(), 4u);
+  EXPECT_EQ(plan.task(0, 0).spec.material.contact.rolling.name, "rrlinear");
+  EXPECT_EQ(plan.task(0, 0).spec.material.contact.rolling.params.values.at("mu_r"), 0.03);
+  EXPECT_EQ(plan.task(3, 0).spec.material.contact.rolling.params.values.at("mu_r"), 0.06);
+  EXPECT_EQ(plan.task(3, 0).spec.loading.amplitude, 40.0e3);
+  // Without the factor the common law is still refused, naming 'set' and the parameter.
+  try {
+    plan_of("packings: 1\nset:\n  material.contact.rolling.law: rrlinear\nfactors:\n  loading.amplitude: [30.0e3]\n");
+    ADD_FAILURE() << "a rolling law without its mu_r planned";
+  } catch (const io::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("key 'set'"), std::string::npos) << m;
+    EXPECT_NE(m.find("'mu_r' is required"), std::string::npos) << m;
+  }
+  // A bad level is still named as that level, not as the common keys.
+  try {
+    plan_of("packings: 1\nset:\n  material.contact.rolling.law: rrlinear\nfactors:\n"
+            "  material.contact.rolling.mu_r: [0.03, -1]\n");
+    ADD_FAILURE() << "mu_r -1 planned";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("level '-1'"), std::string::npos) << e.what();
   }
 }
 
