@@ -8,10 +8,17 @@
 #include <fstream>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <thread>
 
 #include "lab/fingerprint.hpp"
 #include "lab/specimen.hpp"
+#include "lab/stop_request.hpp"
 
 namespace liq::lab {
 namespace {
@@ -19,6 +26,56 @@ namespace fs = std::filesystem;
 constexpr const char* kProtocol = "density-limits v2: RSA 0.30, isotropic servo, 1% / 1e-3, cylinder core 3 d50 in";
 constexpr std::uint64_t kReferenceSeed = 0x5eedULL;
 const double kMu[] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 1.0};
+
+// The cached table, if there is a readable one.
+bool load_cached(const fs::path& file, DensityLimits& out) {
+  if (!fs::exists(file)) return false;
+  try {
+    const YAML::Node y = YAML::LoadFile(file.string());
+    for (const auto& row : y["table"]) out.table.emplace_back(row[0].as<double>(), row[1].as<double>());
+    if (out.table.size() >= 2) {
+      out.e_min = out.table.front().second;
+      out.e_max = out.table.back().second;
+      return true;
+    }
+  } catch (const std::exception&) {
+  }
+  out.table.clear();  // unreadable: measure again
+  return false;
+}
+
+// An exclusive flock on the cache entry's lock file, held while in scope. Where locks cannot be
+// had (a file system without them) the limits are measured unlocked, as before.
+class CacheLock {
+ public:
+  CacheLock(const std::string& path, void (*log)(const std::string&)) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) return;
+    bool said = false;
+    while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (errno != EWOULDBLOCK && errno != EINTR) {
+        ::close(fd_);
+        fd_ = -1;
+        return;
+      }
+      if (!said && log) log("density limits: another replica is measuring them; waiting for " + path);
+      said = true;
+      if (stop_requested()) {  // also a sign of life for the watchdog
+        ::close(fd_);
+        stop_if_requested("density limits");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  }
+  ~CacheLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  CacheLock(const CacheLock&) = delete;
+  CacheLock& operator=(const CacheLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 void add_law(Fingerprint& f, const dem::LawSpec& l) {
   f.add(l.name);
@@ -64,19 +121,14 @@ DensityLimits density_limits(const io::MaterialSpec& m, const io::SpecimenSpec& 
   DensityLimits out;
   out.key = key_of(m, s, sigma3);
   const fs::path file = fs::path(cache_directory(cache_dir)) / ("density_limits_" + out.key + ".yaml");
-  if (fs::exists(file)) {
-    try {
-      const YAML::Node y = YAML::LoadFile(file.string());
-      for (const auto& row : y["table"]) out.table.emplace_back(row[0].as<double>(), row[1].as<double>());
-      if (out.table.size() >= 2) {
-        out.e_min = out.table.front().second;
-        out.e_max = out.table.back().second;
-        return out;
-      }
-    } catch (const std::exception&) {
-      out.table.clear();  // unreadable: measure again
-    }
-  }
+  if (load_cached(file, out)) return out;
+  // One process measures, the others wait for its file: the replicas of a study that start
+  // together on a new material would otherwise each measure the same limits (minutes each at
+  // 2000 spheres). The lock goes with its holder's death; a waiter keeps polling the stop
+  // request (and so shows the watchdog it is alive while the holder works).
+  fs::create_directories(file.parent_path());
+  const CacheLock lock(file.string() + ".lock", log);
+  if (load_cached(file, out)) return out;
   // The reference specimen's particle count: periodic, as configured; cylinder, from a middle
   // void ratio (the count only sets the specimen's size).
   const long n = particle_count(m, s, 0.6);
@@ -96,7 +148,6 @@ DensityLimits density_limits(const io::MaterialSpec& m, const io::SpecimenSpec& 
     out.table[k].second = std::max(out.table[k].second, out.table[k - 1].second + 1e-6);
   out.e_min = out.table.front().second;
   out.e_max = out.table.back().second;
-  fs::create_directories(file.parent_path());
   const fs::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream f(tmp);
