@@ -20,7 +20,7 @@ Clopper-Pearson 95% CI (it is a size effect of its own). Failed replicas are exc
 The cost is from each replica's /cost: its wall time without the density limits (measured once
 per material and size, then cached) and its preparation's share of the steps.
 Usage: /usr/bin/python3 rve_size.py rve_600.h5 rve_2000.h5 ... [--figure out.png]
-       /usr/bin/python3 rve_size.py --coverage [reps]
+       /usr/bin/python3 rve_size.py --coverage [reps] [case,...]   (cases 0-3, default all)
 """
 import math
 import sys
@@ -297,10 +297,14 @@ def draw(sizes, path):
 
 # --- coverage of the intervals, by simulation -------------------------------------------------
 
-def coverage(reps):
-    rng = np.random.default_rng(11)
+CASES = [(30, 10, 0.0), (30, 10, 0.3), (30, 30, 0.3), (30, 10, 0.5)]
+
+
+def coverage(reps, cases):
     print("coverage of the intervals (censored normals, censoring at a fixed limit):")
-    for na, nb, q in [(30, 10, 0.0), (30, 10, 0.3), (30, 30, 0.3), (30, 10, 0.5)]:
+    for i in cases:
+        na, nb, q = CASES[i]
+        rng = np.random.default_rng(11 + i)
         limit = norm.ppf(1 - q) if q > 0 else math.inf
         hit90 = hit95 = hits = tried = 0
         for _ in range(reps):
@@ -323,7 +327,8 @@ def coverage(reps):
 if __name__ == "__main__":
     args = sys.argv[1:]
     if args and args[0] == "--coverage":
-        coverage(int(args[1]) if len(args) > 1 else 400)
+        coverage(int(args[1]) if len(args) > 1 else 400,
+                 [int(x) for x in args[2].split(",")] if len(args) > 2 else range(len(CASES)))
         sys.exit(0)
     fig = None
     if "--figure" in args:
