@@ -49,7 +49,8 @@ def loglik_grad(y, c, mu, t):
     s = math.exp(t)
     z = (y - mu) / s
     # censored: d logsf(z)/dz = -h(z), h the inverse Mills ratio pdf/sf
-    h = np.exp(norm.logpdf(z) - norm.logsf(z))
+    with np.errstate(over="ignore"):  # inf only where the optimiser probes absurd sigma
+        h = np.exp(norm.logpdf(z) - norm.logsf(z))
     l = float(np.sum(np.where(c, norm.logsf(z), norm.logpdf(z) - t)))
     dmu = float(np.sum(np.where(c, h, z))) / s
     dt = float(np.sum(np.where(c, h * z, z * z - 1)))
