@@ -234,7 +234,12 @@ TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
   EXPECT_GT(cost[4].steps, 0) << "time scaling";
   EXPECT_NEAR(wall, r.wall_seconds, 1e-9 * r.wall_seconds);
   // The same figures on stderr.
-  EXPECT_NE(run.stdout_text.find("cost: density limits 0 steps"), std::string::npos) << "cached in the test cache";
+  // This run is the suite's fixture that measures the quick material's density limits on a
+  // fresh build tree, and reads them from the test cache after that: either way its line says so.
+  EXPECT_NE(run.stdout_text.find("cost: density limits " + std::to_string(cost[0].steps) + " steps"), std::string::npos)
+      << run.stdout_text;
+  EXPECT_EQ(cost[0].steps == 0, run.stdout_text.find("density limits: mu_prep") == std::string::npos)
+      << "measured now exactly when the log shows the measurement";
   EXPECT_NE(run.stdout_text.find("cyclic loading " + std::to_string(cost.back().steps) + " steps"), std::string::npos)
       << run.stdout_text;
 }
