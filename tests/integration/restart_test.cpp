@@ -62,10 +62,13 @@ Finished finished(const std::string& out, const std::string& log) {
     f.records["/result/" + name] = std::string(reinterpret_cast<const char*>(&x), sizeof x);
   }
   // The cost breakdown's stages and steps (a resumed replica's count both runs; the loading
-  // stage's steps need its first step from the checkpoint).
+  // stage's steps need its first step from the checkpoint). The density limits' steps say
+  // whether the cache had them when the run began (the first run of a new material measures
+  // them), not what the replica computed: their stage is compared, not their steps.
   const io::H5Group cost = io::H5File::open_read(out).root().open_group("cost");
   for (const std::string& g : cost.children())
-    f.records["/cost/" + g] = std::to_string(cost.open_group(g).attr_long("steps"));
+    f.records["/cost/" + g] =
+        g == "00_density_limits" ? g : std::to_string(cost.open_group(g).attr_long("steps"));
   return f;
 }
 
