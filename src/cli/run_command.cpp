@@ -139,13 +139,14 @@ int run(const RunOptions& o) {
   // A replica process resolves its config again from the files its study named; the id it
   // seals under is what the study's plan resolved. Should a file have changed in between, the
   // result would be stored under the id of other inputs: refuse instead.
-  if (!o.seal_id.empty() && ensemble::replica_id(spec) != o.seal_id) {
-    std::fprintf(stderr,
-                 "liq run: %s with these --set keys resolves to replica %s, not %s, the id its study planned: "
-                 "a config or material file changed since the study started; rerun the study\n",
-                 o.config.c_str(), ensemble::replica_id(spec).c_str(), o.seal_id.c_str());
-    return 2;
-  }
+  if (!o.seal_id.empty())
+    if (const std::string id = ensemble::replica_id(spec); id != o.seal_id) {
+      std::fprintf(stderr,
+                   "liq run: %s with these --set keys resolves to replica %s, not %s, the id its study planned: "
+                   "a config or material file changed since the study started; rerun the study\n",
+                   o.config.c_str(), id.c_str(), o.seal_id.c_str());
+      return 2;
+    }
   StderrProgress progress(o.quiet);
   const lab::CheckpointSettings checkpoints{o.output + ".checkpoint", o.checkpoint_every, o.resume};
   lab::ReplicaResult r;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 
 #include "ensemble/identity.hpp"
 #include "ensemble/sampling.hpp"
@@ -71,12 +72,13 @@ StudyPlan make_plan(const io::StudySpec& s) {
     resolve(s, s.common, s.common_where, "");
   } catch (const io::ConfigError&) {
     if (firsts.empty()) throw;
+    const std::exception_ptr own = std::current_exception();  // the common keys' own error
     auto o = s.common;
     o.insert(o.end(), firsts.begin(), firsts.end());
     try {
       io::read_replica_spec(s.base, o);
     } catch (const io::ConfigError&) {
-      resolve(s, s.common, s.common_where, "");  // the common keys' own error
+      std::rethrow_exception(own);
     }
     common_alone = false;
   }

@@ -1,5 +1,6 @@
 #include "lab/stage_cost.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace liq::lab {
