@@ -83,11 +83,21 @@ void add_law(Fingerprint& f, const dem::LawSpec& l) {
   for (const auto& [k, v] : l.params.options) f.add(k).add(v);
 }
 
+// The limits are void ratios measured under mu_prep, before the material's own sliding friction
+// is set (prepare_by_friction), so that friction is not part of the key: a calibration's trial
+// points and its as-shipped check, which differ in mu alone, share one measurement.
 std::string key_of(const io::MaterialSpec& m, const io::SpecimenSpec& s, double sigma3) {
   Fingerprint f;
   f.add(std::string(kProtocol));
-  for (const auto* c : {&m.contact, &m.wall_contact})
-    for (const auto* l : {&c->normal, &c->damping, &c->tangential, &c->rolling}) add_law(f, *l);
+  const dem::LawSpec sliding = [&] {
+    dem::LawSpec l = m.contact.tangential;
+    l.params.values.erase("mu");
+    return l;
+  }();
+  for (const auto* l : {&m.contact.normal, &m.contact.damping, &sliding, &m.contact.rolling}) add_law(f, *l);
+  for (const auto* l : {&m.wall_contact.normal, &m.wall_contact.damping, &m.wall_contact.tangential,
+                        &m.wall_contact.rolling})
+    add_law(f, *l);
   f.add(m.particle_density);
   for (const auto& [d, p] : m.grading.sieve) f.add(d).add(p);
   f.add(m.grading.d10).add(m.grading.cu).add(m.grading.cc).add(s.size_scale);

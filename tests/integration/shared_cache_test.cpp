@@ -1,7 +1,8 @@
 // Two replicas that start together on a material whose density limits are not cached yet: one
 // measures them, the other waits for its file and reads it (a study's replicas would otherwise
 // each measure the same limits, minutes apiece at 2000 spheres). Read from each replica file's
-// cost breakdown (/cost: the density limits' steps are 0 when they came from the cache).
+// cost breakdown (/cost: the density limits' steps are 0 when they came from the cache). A
+// material that differs in its sliding friction alone shares the entry.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -40,6 +41,14 @@ TEST(SharedCache, ConcurrentReplicasMeasureTheDensityLimitsOnce) {
   const io::H5Group r2 = io::H5File::open_read((dir / "replica2.h5").string()).root().open_group("result");
   EXPECT_EQ(r1.attr_double("e_min_dem"), r2.attr_double("e_min_dem"));
   EXPECT_EQ(r1.attr_double("e_max_dem"), r2.attr_double("e_max_dem"));
+  // The limits are measured under mu_prep, so another sliding friction (a calibration's trial
+  // points, its as-shipped check) reads the same entry instead of measuring them again.
+  const std::string other = run + "3.h5 --set specimen.seed=2 --set material.contact.tangential.mu=1.0 2> " +
+                            (dir / "3.log").string();
+  ASSERT_EQ(std::system(other.c_str()), 0);
+  EXPECT_EQ(density_limit_steps((dir / "replica3.h5").string()), 0) << "mu 1.0 measured the limits again";
+  const io::H5Group r3 = io::H5File::open_read((dir / "replica3.h5").string()).root().open_group("result");
+  EXPECT_EQ(r1.attr_double("e_min_dem"), r3.attr_double("e_min_dem"));
 }
 
 }  // namespace
