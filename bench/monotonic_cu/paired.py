@@ -27,6 +27,10 @@ def text(a):
     return [x.decode() if isinstance(x, bytes) else str(x) for x in a]
 
 
+def sd(x):
+    return float(np.std(x, ddof=1)) if len(x) > 1 else math.nan
+
+
 def interval(x, level):
     x = np.asarray(x, float)
     m = float(np.mean(x))
@@ -67,9 +71,11 @@ def main():
         if not r:
             continue
         print(f"  {key} {levels[c]:g}: peak q " + " ".join(f"{a['peak_q'] / 1e3:.0f}" for a in r)
-              + f" kPa (mean {np.mean([a['peak_q'] for a in r]) / 1e3:.0f}), initial modulus "
+              + f" kPa (mean {np.mean([a['peak_q'] for a in r]) / 1e3:.0f}, sd {sd([a['peak_q'] for a in r]) / 1e3:.0f}),"
+              + " initial modulus "
               + " ".join(f"{a['initial_modulus'] / 1e6:.1f}" for a in r)
-              + f" MPa (mean {np.mean([a['initial_modulus'] for a in r]) / 1e6:.1f}), "
+              + f" MPa (mean {np.mean([a['initial_modulus'] for a in r]) / 1e6:.1f}, "
+              + f"sd {sd([a['initial_modulus'] for a in r]) / 1e6:.1f}), "
               + f"{np.mean([a['wall_seconds'] for a in r]):.0f} s per replica ({len(r)} packings; q still "
               + f"rising at the strain limit in {sum(rising[(c, p)] for p in packs if (c, p) in y)})")
     for a, b in zip(order, order[1:]):
