@@ -10,7 +10,11 @@ fitted as q0 + a / periods_T1 over the levels: the quasi-static limit q0 and eac
 excess over it, mean and 95% t-interval over packings: an extrapolation under an assumed
 linear law (with two levels the fit is exact and the law untested; with more, its residuals
 are printed). "Peak q" is the largest q up to the test's axial strain: the script says in how
-many replicas it is still rising there (the largest q within 5% of the end strain).
+many replicas it is still rising there (the largest q within 5% of the end strain). Per level it
+also prints the state each packing reached (Dr after consolidation; how many miss the
+preparation's tolerance of 0.015 around the target) and the between-packing correlation of
+ln peak q with it (Pearson, 95% CI by Fisher's z): how much of the scatter the density explains,
+the rest being fabric.
 Usage: /usr/bin/python3 paired.py study.h5 KEY [margin]
 """
 import math
@@ -21,6 +25,7 @@ import numpy as np
 from scipy.stats import t as student_t
 
 OUTCOMES = (("peak_q",), ("initial_modulus",))
+DR_TOLERANCE = 0.015  # src/lab/preparation.cpp, kDrTolerance
 
 
 def text(a):
@@ -38,6 +43,15 @@ def interval(x, level):
         return m, math.nan, math.nan
     h = student_t.ppf(0.5 + level / 2, len(x) - 1) * float(np.std(x, ddof=1)) / math.sqrt(len(x))
     return m, m - h, m + h
+
+
+def correlation(x, y):
+    """Pearson r with its 95% interval by Fisher's z (needs >= 4 pairs)."""
+    r = float(np.corrcoef(x, y)[0, 1])
+    if len(x) < 4 or not abs(r) < 1:
+        return r, math.nan, math.nan
+    z, h = math.atanh(r), 1.96 / math.sqrt(len(x) - 3)
+    return r, math.tanh(z - h), math.tanh(z + h)
 
 
 def main():
@@ -78,6 +92,14 @@ def main():
               + f"sd {sd([a['initial_modulus'] for a in r]) / 1e6:.1f}), "
               + f"{np.mean([a['wall_seconds'] for a in r]):.0f} s per replica ({len(r)} packings; q still "
               + f"rising at the strain limit in {sum(rising[(c, p)] for p in packs if (c, p) in y)})")
+        dr = np.array([a["Dr_reached"] for a in r])
+        miss = int(np.sum(np.abs(dr - np.array([a["Dr_target"] for a in r])) > DR_TOLERANCE))
+        line = (f"    state: Dr reached {dr.min():.3f}-{dr.max():.3f} (target {r[0]['Dr_target']:.3f}; "
+                f"{miss} of {len(r)} outside +-{DR_TOLERANCE})")
+        if len(r) >= 4 and np.ptp(dr) > 0:
+            rho, lo, hi = correlation(dr, np.log([a["peak_q"] for a in r]))
+            line += f"; corr(Dr, ln peak q) {rho:+.2f}, 95% CI [{lo:+.2f}, {hi:+.2f}]"
+        print(line)
     for a, b in zip(order, order[1:]):
         for (name,) in OUTCOMES:
             both = [p for p in packs if (a, p) in y and (b, p) in y]
