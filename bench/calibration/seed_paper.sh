@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The seed paper's calibration (issue 14, items 4-5): `liq calibrate` fits the contact modulus
+# E_c and the sliding friction mu to Table 3's lab CU test (peak q 285 kPa, initial modulus
+# 98 MPa, at the lab's state: Dr 0.3, 100 kPa) on the packings of ensembles/calibration_cu.yaml,
+# then runs the solution as shipped at a second, larger periodic size (--check-particles) and
+# prints each target's ratio between the sizes. Priors: E_c 0.2-1.2 GPa; mu 0.3-1.0 (Table 4's
+# 0.5 inside; the text's 1.7 outside: at E_c 4.5e8 mu 0.6 already doubles the mean peak q of mu
+# 0.5, README); no rolling resistance (the paper's model has none). The Jacobian's steps are 20%
+# of each prior width (E_c +-2e8, mu +-0.14): E_c prepares new packings at every trial point, and
+# at 5% (+-5e7) the change of the initial modulus it makes (~6%) is below the packings' noise
+# (measured: E_c 5.5e8 and 6e8 gave 85.8 +- 8.6 and 77.7 +- 7.7 MPa on 8 packings).
+# Usage: bash bench/calibration/seed_paper.sh [packings] [check particles] [install] [calibrate options ...]
+# defaults: 8 packings, check at 2000 spheres; `install` copies the calibrated material to
+# configs/materials/silty_sand_calibrated.yaml (the full run only). Later arguments go to liq
+# calibrate (a reduced run: --set specimen.particles=300 --set loading.axial_strain=0.005).
+# Resumable: a stopped run (or one with more options) reruns nothing finished.
+# CI runs `bash bench/calibration/seed_paper.sh 2 600 no --set specimen.particles=300 --set
+# loading.axial_strain=0.005 --max-iterations 2` (reduced but real: it may end refused or not
+# converged, which the script reports).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+packings=${1:-8}
+check=${2:-2000}
+install=${3:-no}
+shift $(( $# < 3 ? $# : 3 ))
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+out=${OUT:-build/bench-calibration-seed-paper}  # another OUT keeps a reduced run apart
+mkdir -p "$out"
+sed -e "s#^base: .*#base: $PWD/configs/monotonic_cu.yaml#" -e "s#^packings: .*#packings: $packings#" \
+  ensembles/calibration_cu.yaml > "$out/study.yaml"
+start=$(date +%s)
+rc=0
+mpirun -np 2 --oversubscribe build/liq calibrate --measured configs/measured/seed_paper.yaml \
+  --study "$out/study.yaml" \
+  --free material.contact.normal.E_c=2e8:1.2e9:6e8 --free material.contact.tangential.mu=0.3:1.0:0.55 --step-fraction 0.2 \
+  --check-particles "$check" --resume "$@" -o "$out/cal.h5" || rc=$?
+echo "== liq calibrate: exit $rc after $(( $(date +%s) - start )) s ($packings packings, check at $check spheres)"
+case $rc in
+  0) ;;
+  2|3) echo "== not fitted (2: refused, 3: not converged or inconsistent): no material installed"; exit 0 ;;
+  *) exit "$rc" ;;
+esac
+if [ "$install" = install ]; then
+  cp "$out/cal.material.yaml" configs/materials/silty_sand_calibrated.yaml
+  echo "== installed configs/materials/silty_sand_calibrated.yaml"
+fi
