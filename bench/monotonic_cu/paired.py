@@ -11,10 +11,10 @@ excess over it, mean and 95% t-interval over packings: an extrapolation under an
 linear law (with two levels the fit is exact and the law untested; with more, its residuals
 are printed). "Peak q" is the largest q up to the test's axial strain: the script says in how
 many replicas it is still rising there (the largest q within 5% of the end strain). Per level it
-also prints the state each packing reached (Dr after consolidation; how many miss the
-preparation's tolerance of 0.015 around the target) and the between-packing correlation of
-ln peak q with it (Pearson, 95% CI by Fisher's z): how much of the scatter the density explains,
-the rest being fabric.
+also prints the state each packing reached (Dr after consolidation; how many lie outside the
+preparation's tolerance of 0.015 around the target, judged on that Dr) and the between-packing
+correlation of ln peak q with it (Pearson, 95% CI by Fisher's z): whether the density goes with
+the scatter, a correlation on few packings, not a split of the variance.
 Usage: /usr/bin/python3 paired.py study.h5 KEY [margin]
 """
 import math
