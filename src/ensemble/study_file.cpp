@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
 #include "io/durable_file.hpp"
 #include "io/hdf5_file.hpp"
 #include "liq/version.hpp"
+#include "stats/mixed_resistance_curve.hpp"
 
 namespace liq::ensemble {
 namespace {
@@ -155,6 +157,29 @@ void write_summary(const io::H5Group& root, const StudySummary& s) {
     nan_reasons(c, "sigma_lnN", sigma, why, "curve");
     c.write("tau_packing", tau, "1 (ln N_L, between packings)");
     nan_reasons(c, "tau_packing", tau, why, "curve");
+    // The band: curves x kBandPoints matrices (row-major), NaN for a curve not fitted.
+    const io::H5Group band = c.create_group("band");
+    const std::size_t K = stats::kBandPoints;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> bn, bv, blo, bhi;
+    std::vector<std::string> bwhy;
+    for (const auto& x : s.curves)
+      for (std::size_t k = 0; k < K; ++k) {
+        const bool have = k < x.band.size();
+        bn.push_back(have ? x.band_N[k] : nan);
+        bv.push_back(have ? x.band[k].value : nan);
+        blo.push_back(have ? x.band[k].lo : nan);
+        bhi.push_back(have ? x.band[k].hi : nan);
+        bwhy.push_back(have ? std::string() : x.why);
+      }
+    auto column = [&](const char* name, const std::vector<double>& v, const char* unit) {
+      band.write_matrix(name, s.curves.size(), K, v, unit);
+      nan_reasons(band, name, v, bwhy, "element");
+    };
+    column("N", bn, "cycles");
+    column("CSR", bv, "1 (CSR)");
+    column("CSR_lo", blo, "1 (CSR)");
+    column("CSR_hi", bhi, "1 (CSR)");
   }
   {
     const io::H5Group e = g.create_group("effects");

@@ -308,6 +308,8 @@ StudySummary summarize(const StudyPlan& plan, const std::vector<std::vector<lab:
       cs.a = from(fit.a), cs.b = from(fit.b), cs.crr15 = from(fit.crr15);
       cs.tau = fit.tau, cs.sigma = fit.sigma;
       cs.crr15_extrapolated = fit.crr15_extrapolated;
+      cs.band_N = fit.band_N;
+      for (const auto& x : fit.band) cs.band.push_back(from(x));
     } else {
       cs.why = "no curve: too few liquefied replicas for the censored mixed model, or N_L does not fall with CSR";
       cs.a = cs.b = cs.crr15 = Estimate::none(cs.why);

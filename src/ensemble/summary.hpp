@@ -64,6 +64,8 @@ struct CurveSummary {
   Estimate a, b, crr15;
   double tau = 0, sigma = 0;  // between-packing and within-packing sd of ln N_L
   std::string why;            // why it was not fitted
+  std::vector<double> band_N;     // the fitted curve's 95% band (stats::MixedCurve::band)
+  std::vector<Estimate> band;     // CSR at band_N, with its interval
 };
 
 struct EffectSummary {

@@ -224,6 +224,13 @@ MixedCurve fit_mixed_resistance_curve(const std::vector<double>& csr, const std:
   };
   c.crr15 = csr_interval(std::log(15.0), c.df_crr15);
   c.a = csr_interval(0.0, c.df_a);
+  for (int k = 0; k < kBandPoints; ++k) {
+    const double lo = std::log(0.5 * n_lo), hi = std::log(2 * n_hi);
+    const double ln_N = lo + (hi - lo) * double(k) / double(kBandPoints - 1);
+    double df = 0;
+    c.band_N.push_back(std::exp(ln_N));
+    c.band.push_back(csr_interval(ln_N, df));
+  }
   c.method = "profile";
   c.ok = true;
   return c;
