@@ -40,6 +40,8 @@ file(GLOB LIQ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cp
 # An executable takes an OBJECT library's objects (the registrars) only when it names it itself.
 add_library(liq_cli OBJECT ${LIQ_CLI_SOURCES})
 target_link_libraries(liq_cli PUBLIC liq_loop liq_ensemble liq_lab liq_io liq_dem CLI11::CLI11)
+# liq report runs analysis/report.py; where the source tree's analysis/ is, if not beside build/.
+target_compile_definitions(liq_cli PRIVATE LIQ_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis")
 add_executable(liq)
 target_link_libraries(liq PRIVATE liq_cli liq_lab liq_dem)
 set_target_properties(liq PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

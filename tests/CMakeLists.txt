@@ -76,3 +76,17 @@ set_tests_properties(physics/consolidation_periodic_test PROPERTIES COST 40)
 set_tests_properties(integration/calibrate_test PROPERTIES ENVIRONMENT "GTEST_FILTER=Calibrate.*")
 add_test(NAME integration/calibrate_recovery_long COMMAND integration_calibrate_test --gtest_filter=CalibrateLong.*)
 set_tests_properties(integration/calibrate_recovery_long PROPERTIES LABELS "integration;long" COST 300 TIMEOUT 2400)
+# liq report (analysis/, Python): the report of a study with every kind of outcome, its files and
+# table numbers against the study file (~30 s: a 3-cycle study of the quick replica), then the
+# page in headless Chromium (skipped, with the reason, where Chromium cannot run).
+add_test(NAME integration/report_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/report_test.py ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/test-report)
+set_tests_properties(integration/report_test PROPERTIES LABELS integration COST 120 TIMEOUT 600
+                     FIXTURES_REQUIRED quick_limits FIXTURES_SETUP report_dir)
+add_test(NAME integration/report_browser_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/report_check.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/test-report/report_marks.h5 ${CMAKE_CURRENT_BINARY_DIR}/test-report/report
+                 --browser)
+set_tests_properties(integration/report_browser_test PROPERTIES LABELS integration FIXTURES_REQUIRED report_dir
+                     SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -10,4 +10,5 @@ void add_summarize_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 void add_data_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 }
