@@ -4,7 +4,7 @@
 // a Weibull cell and the goodness-of-fit test's rejection rate there and in a log-normal cell;
 // then the one-condition calibration (nu = d - 1 against n - 1). Exit code 0 when the pass
 // criteria hold on the log-normal grid, 1 otherwise.
-//   coverage_study [--draws K] [--seed S]
+//   coverage_study [--draws K] [--seed S] [--band]   (--band: also the resistance curve's band, pointwise)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,19 +19,23 @@ int main(int argc, char** argv) {
   using namespace liq::stats;
   int draws = 4000;
   std::uint64_t seed = 20260311;
+  bool band = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--draws") && i + 1 < argc)
       draws = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
       seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--band"))
+      band = true;
     else {
-      std::fprintf(stderr, "usage: %s [--draws K] [--seed S]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--draws K] [--seed S] [--band]\n", argv[0]);
       return 2;
     }
   }
   if (draws < 1) return 2;
   const auto t0 = std::chrono::steady_clock::now();
-  const CoverageDesign design;
+  CoverageDesign design;
+  design.band = band;
   std::printf("design: CSR %.3g/%.3g/%.3g, b %.2f, CRR15 %.2f, tau %.2f, sigma %.2f (sd of ln N_L %.2f), %d draws per cell, seed %llu\n\n",
               design.csr[0], design.csr[1], design.csr[2], design.b, design.crr15, design.tau, design.sigma,
               std::hypot(design.tau, design.sigma), draws, static_cast<unsigned long long>(seed));

@@ -302,7 +302,7 @@ StudySummary summarize(const StudyPlan& plan, const std::vector<std::vector<lab:
       }
     cs.replicas = long(N.size());
     cs.packings = long(packings.size());
-    const stats::MixedCurve fit = stats::fit_mixed_resistance_curve(csr, N, cens, packing);
+    const stats::MixedCurve fit = stats::fit_mixed_resistance_curve(csr, N, cens, packing, 0.95, true);
     cs.fitted = fit.ok;
     if (fit.ok) {
       cs.a = from(fit.a), cs.b = from(fit.b), cs.crr15 = from(fit.crr15);

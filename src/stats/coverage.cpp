@@ -157,7 +157,7 @@ CellResult run_coverage_cell(const CoverageCell& cell, int draws, std::uint64_t 
         if (std::isfinite(g.p_value)) ++r.gof_tests, r.gof_rejections += g.p_value < 0.05 ? 1 : 0;
       }
     }
-    const MixedCurve c = fit_mixed_resistance_curve(csr, N, cens, packing, d.level);  // (ii) b, (iii) CRR15
+    const MixedCurve c = fit_mixed_resistance_curve(csr, N, cens, packing, d.level, d.band);  // (ii) b, (iii) CRR15
     if (!c.ok) {
       ++r.b.skipped, ++r.crr15.skipped;
       continue;
@@ -166,6 +166,11 @@ CellResult run_coverage_cell(const CoverageCell& cell, int draws, std::uint64_t 
     r.b.unbounded += c.b.lo > 0 && std::isfinite(c.b.hi) ? 0 : 1;
     r.crr15.add(crr15_true, c.crr15.lo, c.crr15.hi);
     r.crr15.unbounded += c.crr15.lo > 0 && std::isfinite(c.crr15.hi) ? 0 : 1;
+    for (std::size_t k = 0; k < c.band.size(); ++k) {  // (iv) the band, point by point
+      const double truth = std::exp((std::log(c.band_N[k]) - t.alpha - t.offset) / t.beta);
+      r.band.add(truth, c.band[k].lo, c.band[k].hi);
+      r.band.unbounded += c.band[k].lo > 0 && std::isfinite(c.band[k].hi) ? 0 : 1;
+    }
   }
   r.censored = total ? double(censored) / double(total) : 0;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -212,7 +217,7 @@ std::string row(const char* name, const Tally& t) {
 std::string coverage_report(const std::vector<CellResult>& cells, const CoverageCriteria& k, bool& pass) {
   std::string out;
   char buf[200];
-  Tally pooled[3];
+  Tally pooled[3], pooled_band;
   bool cells_ok = true;
   std::string failures;
   for (const auto& c : cells) {
@@ -221,13 +226,14 @@ std::string coverage_report(const std::vector<CellResult>& cells, const Coverage
                   c.cycle_limit, c.seconds);
     out += buf;
     out += row("median", c.median) + row(" | fit", c.median_fit) + row(" | order", c.median_order) + row("b", c.b) +
-           row("CRR15", c.crr15);
+           row("CRR15", c.crr15) + (c.band.n ? row("band", c.band) : std::string());
     if (c.gof_tests > 0) {
       std::snprintf(buf, sizeof buf, "  GOF     rejects %.1f%% of %ld conditions at the 5%% level\n",
                     100.0 * double(c.gof_rejections) / double(c.gof_tests), c.gof_tests);
       out += buf;
     }
     if (c.cell.weibull) continue;
+    pooled_band.merge(c.band);
     const Tally* t[3] = {&c.median, &c.b, &c.crr15};
     const char* names[3] = {"median", "b", "CRR15"};
     for (int q = 0; q < 3; ++q) {
@@ -245,6 +251,7 @@ std::string coverage_report(const std::vector<CellResult>& cells, const Coverage
   }
   out += "pooled over the log-normal cells:\n";
   out += row("median", pooled[0]) + row("b", pooled[1]) + row("CRR15", pooled[2]);
+  if (pooled_band.n) out += row("band", pooled_band) + "  (band: pointwise over its 13 points per fit; reported, not judged)\n";
   bool pooled_ok = true;
   const char* names[3] = {"median", "b", "CRR15"};
   for (int q = 0; q < 3; ++q) {

@@ -24,6 +24,7 @@ struct CoverageDesign {
   double tau = 1.2;     // packing sd of ln N_L
   double sigma = 0.6;   // within-packing sd
   double level = 0.95;
+  bool band = false;    // also tally the curve's band pointwise (MixedCurve::band; slow)
 };
 
 struct CoverageCell {
@@ -47,6 +48,7 @@ struct CellResult {
   CoverageCell cell;
   double cycle_limit = 0, censored = 0;  // the limit used and the censored fraction seen
   Tally median, b, crr15;                // median: every condition, through stats::median_life
+  Tally band;                            // each band point of each fit (with CoverageDesign::band)
   Tally median_fit, median_order;        // median split by method: log-normal fit | order statistics
   long gof_tests = 0, gof_rejections = 0;  // at the 5% level
   double seconds = 0;

@@ -129,7 +129,7 @@ double satterthwaite(double c, double x_bar, double sxx, double m_bar, double J,
 
 MixedCurve fit_mixed_resistance_curve(const std::vector<double>& csr, const std::vector<double>& N,
                                       const std::vector<bool>& censored, const std::vector<long>& packing,
-                                      double level) {
+                                      double level, bool with_band) {
   MixedCurve c;
   c.method = "none";
   const double nan = kNaN;
@@ -224,7 +224,7 @@ MixedCurve fit_mixed_resistance_curve(const std::vector<double>& csr, const std:
   };
   c.crr15 = csr_interval(std::log(15.0), c.df_crr15);
   c.a = csr_interval(0.0, c.df_a);
-  for (int k = 0; k < kBandPoints; ++k) {
+  for (int k = 0; with_band && k < kBandPoints; ++k) {
     const double lo = std::log(0.5 * n_lo), hi = std::log(2 * n_hi);
     const double ln_N = lo + (hi - lo) * double(k) / double(kBandPoints - 1);
     double df = 0;

@@ -37,9 +37,11 @@ struct MixedCurve {
   int levels = 0;                   // distinct CSR levels
   int packings = 0;
   std::string method;               // "profile" | "none"
-  // The curve's 95% band: CSR at N_L = band_N[k] with the profile interval of CRR15's kind (each
-  // N its own profile and threshold), on kBandPoints log-spaced N from half the smallest
-  // liquefied N_L to twice the largest N_L (a censored one at its limit): what a figure draws.
+  // With with_band, the curve's band: CSR at N_L = band_N[k] with the profile interval of
+  // CRR15's kind (each N its own profile and threshold), on kBandPoints log-spaced N from half
+  // the smallest liquefied N_L to twice the largest N_L (a censored one at its limit): what a
+  // figure draws. Its pointwise coverage: bench/coverage (--band). It costs 13 profiles more
+  // than the fit's own 3, so only the study summary asks for it.
   std::vector<double> band_N;
   std::vector<Interval> band;
 };
@@ -48,6 +50,6 @@ constexpr int kBandPoints = 13;
 
 MixedCurve fit_mixed_resistance_curve(const std::vector<double>& csr, const std::vector<double>& N,
                                       const std::vector<bool>& censored, const std::vector<long>& packing,
-                                      double level = 0.95);
+                                      double level = 0.95, bool with_band = false);
 
 }  // namespace liq::stats
