@@ -60,6 +60,8 @@ struct TangentialSlotLaw {
   // dFs/dus at overlap d, N/m (the stable step; the shear dashpot's scale).
   virtual double tangent_stiffness(const Coeff<double>& c, double overlap) const = 0;
   virtual double energy(const Coeff<double>& c, double overlap, const double* h) const = 0;
+  // The shear force on particle j that the history holds (N), for measures (particle stress).
+  virtual V3<double> shear_force(const double* h) const = 0;
 };
 
 struct RollingSlotLaw {

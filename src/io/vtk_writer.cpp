@@ -22,13 +22,20 @@ void write_vtp(const std::string& path, const VtkParticles& p) {
   std::fprintf(f, "<PolyData><Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"%zu\">\n", n, n);
   std::fprintf(f, "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (const auto& x : p.x) std::fprintf(f, "%.9g %.9g %.9g\n", x.x(), x.y(), x.z());
-  std::fprintf(f, "</DataArray></Points>\n<PointData Scalars=\"radius\" Vectors=\"velocity\">\n");
+  std::fprintf(f, "</DataArray></Points>\n<PointData Scalars=\"radius\" Vectors=\"velocity\"%s>\n",
+               p.stress.size() == n ? " Tensors=\"stress\"" : "");
   std::fprintf(f, "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n");
   for (double r : p.r) std::fprintf(f, "%.9g\n", r);
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (const auto& v : p.v) std::fprintf(f, "%.6g %.6g %.6g\n", v.x(), v.y(), v.z());
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n");
   for (long i : p.id) std::fprintf(f, "%ld\n", i);
+  if (p.stress.size() == n) {  // 9 components, row-major: ParaView's tensor (Tensors attribute)
+    std::fprintf(f, "</DataArray>\n<DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"9\" format=\"ascii\">\n");
+    for (const auto& m : p.stress)
+      std::fprintf(f, "%.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n", m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1),
+                   m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+  }
   std::fprintf(f, "</DataArray></PointData>\n<Verts>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
   for (std::size_t i = 0; i < n; ++i) std::fprintf(f, "%zu\n", i);
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");

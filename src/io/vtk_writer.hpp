@@ -1,7 +1,7 @@
 #pragma once
 // VTK XML PolyData (.vtp) and collection (.pvd) files, ASCII, readable by ParaView without
-// plugins: particles as points (radius, velocity, id) and the contact network as lines
-// (normal force magnitude).
+// plugins: particles as points (radius, velocity, id and, where given, the particle stress
+// tensor, Pa) and the contact network as lines (normal force magnitude).
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +14,7 @@ struct VtkParticles {
   std::vector<dem::Vec3> x, v;
   std::vector<double> r;
   std::vector<long> id;
+  std::vector<dem::Mat3> stress;  // empty, or one per particle (Pa, compression positive)
 };
 struct VtkContacts {
   std::vector<std::pair<dem::Vec3, dem::Vec3>> ends;

@@ -1,12 +1,26 @@
 #include "lab/snapshots.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "io/vtk_writer.hpp"
 #include "measure/contacts.hpp"
+#include "measure/particle_stress.hpp"
 
 namespace liq::lab {
+namespace {
+// The periodic cell's volume, or the cylinder's between its platens (walls 0 and 1, wall 2 the
+// lateral one, as lab/triaxial_cell builds them).
+double specimen_volume(const dem::System& s) {
+  if (const auto* c = s.cell()) return c->L.prod();
+  const auto& w = s.walls();
+  const double R = std::get<dem::CylinderWall>(w[2].shape).radius;
+  const double h = std::abs(std::get<dem::PlaneWall>(w[1].shape).point.z() - std::get<dem::PlaneWall>(w[0].shape).point.z());
+  return std::numbers::pi * R * R * h;
+}
+}  // namespace
 
 Snapshots::Snapshots(const io::OutputSpec& out, const dem::System&) : dir_(out.vtk_dir), at_(out.vtk_cycles) {
   std::sort(at_.begin(), at_.end());
@@ -40,8 +54,10 @@ void Snapshots::write(double at, const dem::System& s) {
     vp.r.push_back(p.radius(i));
     vp.id.push_back(long(p.id[i]));
   }
+  const auto contacts = measure::current_contacts(s, true);
+  vp.stress = measure::particle_stresses(s, contacts, specimen_volume(s));
   io::VtkContacts vc;
-  for (const auto& c : measure::current_contacts(s, true)) {
+  for (const auto& c : contacts) {
     vc.ends.emplace_back(p.position(c.i), p.position(c.i) + c.l);
     vc.force.push_back(c.fn);
   }

@@ -10,6 +10,12 @@ std::vector<Contact> current_contacts(const dem::System& s, bool with_walls) {
   const auto& pl = s.pairs();
   const dem::Vec3 L = s.cell() ? s.cell()->L : dem::Vec3::Zero();
   const auto& normal = *s.particle_model().normal;
+  double h[dem::kMaxHistory];
+  auto shear = [&h](const dem::ContactList& c, const dem::ContactModel& m, std::size_t k) {
+    for (int q = 0; q < c.stride; ++q) h[q] = c.hist(q, k);
+    const auto f = m.tangential->shear_force(h);
+    return dem::Vec3(f.x, f.y, f.z);
+  };
   for (std::size_t k = 0; k < pl.count; ++k) {
     if (!pl.touching(k)) continue;
     Contact c;
@@ -18,6 +24,7 @@ std::vector<Contact> current_contacts(const dem::System& s, bool with_walls) {
     c.l = p.position(pl.j(k)) + pl.image(k).cwiseProduct(L) - p.position(c.i);
     c.n = c.l.normalized();
     c.fn = normal.spring_force(dem::coeff_of(pl.coefficients(k)), pl.overlap(k));
+    c.fs = shear(pl, s.particle_model(), k);
     out.push_back(c);
   }
   if (!with_walls) return out;
@@ -37,6 +44,7 @@ std::vector<Contact> current_contacts(const dem::System& s, bool with_walls) {
       }
       c.l = (p.radius(c.i) - 0.5 * wc.overlap(k)) * c.n;
       c.fn = wnormal.spring_force(dem::coeff_of(wc.coefficients(k)), wc.overlap(k));
+      c.fs = shear(wc, s.wall_model(), k);
       out.push_back(c);
     }
   }

@@ -7,6 +7,8 @@
 #include "measure/coordination.hpp"
 #include "measure/fabric.hpp"
 #include "measure/force_chains.hpp"
+#include "measure/particle_stress.hpp"
+#include "dem/stress.hpp"
 #include "measure/porosity.hpp"
 #include "stats/random.hpp"
 #include "support/dem_fixtures.hpp"
@@ -42,6 +44,75 @@ TEST(Measures, SimpleCubicLattice) {
   EXPECT_NEAR(f.forces.anisotropy, 0.0, 1e-12);
   const auto chains = measure::force_chains(contacts);
   EXPECT_NEAR(chains.mean_fn, 1e6 * 1e-6, 1e-12);  // kn * overlap, the fixture's kn = 1e6
+}
+
+// Particle stress on the lattice: six contacts of force f = kn d at r_ic = a/2, V_i = a^3, so
+// sigma_i = diag(f/a^2) exactly: the force per face area of the particle's cubic cell.
+TEST(Measures, ParticleStressOnTheLattice) {
+  const auto s = cubic_lattice(4);
+  const double a = 2 * kR - 1e-6, f = 1e6 * 1e-6;
+  const auto sigma = measure::particle_stresses(s, measure::current_contacts(s, true), s.cell()->volume());
+  ASSERT_EQ(sigma.size(), 64u);
+  for (const auto& m : sigma)
+    for (int q = 0; q < 3; ++q)
+      for (int r = 0; r < 3; ++r) EXPECT_NEAR(m(q, r), q == r ? f / (a * a) : 0.0, 1e-9 * f / (a * a));
+}
+
+// Two unequal spheres pressed together along x (kn 1e6, overlap d): each carries f = kn d at its
+// own contact-point distance, r_k - d/2, over its volume share V_k = v_k V / (v_A + v_B).
+TEST(Measures, ParticleStressOfTwoUnequalSpheres) {
+  const double rA = 1e-3, rB = 0.5e-3, d = 2e-6, V = std::pow(10e-3, 3);
+  dem::System s(linear_model({}), linear_model({}));
+  s.set_periodic_cell(Vec3::Constant(10e-3));
+  s.add_particle(Vec3(3e-3, 5e-3, 5e-3), rA, 2640);
+  s.add_particle(Vec3(3e-3 + rA + rB - d, 5e-3, 5e-3), rB, 2640);
+  s.compute_forces();
+  const auto contacts = measure::current_contacts(s, true);
+  ASSERT_EQ(contacts.size(), 1u);
+  const auto sigma = measure::particle_stresses(s, contacts, V);
+  const double vA = measure::sphere_volume(rA), vB = measure::sphere_volume(rB), f = 1e6 * d;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double r = s.particles().radius(i), v = measure::sphere_volume(r);
+    const double expected = f * (r - 0.5 * d) / (v * V / (vA + vB));
+    EXPECT_NEAR(sigma[i](0, 0), expected, 1e-9 * expected) << "radius " << r;
+    EXPECT_NEAR(sigma[i](1, 1), 0.0, 1e-9 * expected);
+  }
+}
+
+// A random packing of unequal spheres strained triaxially in its periodic cell (shear springs
+// loaded, some contacts sliding): the particle stresses weighted by their volumes V_i add up to
+// the Love-Weber stress of the engine's own virial, component by component. Without the shear
+// forces they would not: the test checks that their share is well above its tolerance.
+TEST(Measures, ParticleStressesAverageToTheLoveWeberStress) {
+  stats::Random rng(11);
+  const double L = 12 * kR;
+  dem::System s(linear_model({1e6, 1e6, 0.5}), linear_model({1e6, 1e6, 0.5}));
+  s.set_periodic_cell(Vec3::Constant(L));
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 6; ++k)  // a loose lattice, jittered, radii 0.9-1.15 R: contacts everywhere
+        s.add_particle(Vec3(i + 0.5 + 0.1 * rng.uniform(-1, 1), j + 0.5 + 0.1 * rng.uniform(-1, 1),
+                            k + 0.5 + 0.1 * rng.uniform(-1, 1)) * 2 * kR,
+                       kR * rng.uniform(0.9, 1.15), 2640);
+  s.track_virial(true);
+  s.cell()->rate = Vec3(0.5, 0.5, -1.0) * 20;  // 1/s: compress z, extend x and y
+  for (int k = 0; k < 3000; ++k) s.step();
+  s.compute_forces();
+  const auto contacts = measure::current_contacts(s, true);
+  const double V = s.cell()->volume();
+  const auto sigma = measure::particle_stresses(s, contacts, V);
+  double solid = 0;
+  for (std::size_t i = 0; i < s.particles().size(); ++i) solid += measure::sphere_volume(s.particles().radius(i));
+  dem::Mat3 mean = dem::Mat3::Zero(), normal_only = dem::Mat3::Zero();
+  for (std::size_t i = 0; i < sigma.size(); ++i) mean += sigma[i] * measure::sphere_volume(s.particles().radius(i)) * V / solid / V;
+  for (const auto& c : contacts) normal_only += c.fn * c.n * c.l.transpose() / V;
+  const dem::Mat3 lw = dem::love_weber_stress(s.force_sums(), V);
+  const double scale = lw.trace() / 3;
+  ASSERT_GT(scale, 0);
+  const dem::Mat3 sym = 0.5 * (mean + mean.transpose());
+  for (int q = 0; q < 3; ++q)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(sym(q, r), lw(q, r), 1e-9 * scale) << q << r;
+  EXPECT_GT((normal_only - lw).cwiseAbs().maxCoeff(), 1e-3 * scale) << "shear forces too small to test";
 }
 
 // A chain of three (ends with one contact), an isolated sphere and a triangle:

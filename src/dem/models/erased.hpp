@@ -49,6 +49,7 @@ struct ErasedTangential final : TangentialSlotLaw {
   double energy(const Coeff<double>& c, double d, const double* h) const override {
     return law.energy(c, d, h);
   }
+  V3<double> shear_force(const double* h) const override { return Law::shear_force(h); }
 };
 
 template <class Law>

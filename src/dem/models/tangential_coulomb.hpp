@@ -23,6 +23,7 @@ struct CoulombTangential {
   static constexpr const char* kName = "coulomb";
   static constexpr bool kConstantStiffness = true;
   static constexpr int history_size() { return 3; }
+  static V3<double> shear_force(const double* h) { return {h[0], h[1], h[2]}; }  // history: Fs on j
   static std::vector<ParamInfo> parameters() {
     return {{"ks", "N/m", 0.0, 1e15, 0.0, false, "shear stiffness per contact"},
             {"kappa", "1", 0.0, 1e6, 0.0, false, "normal-to-shear stiffness ratio kn/ks"},

@@ -30,6 +30,7 @@ struct MindlinTangential {
   static constexpr const char* kName = "mindlin";
   static constexpr bool kReadsPreviousOverlap = true;
   static constexpr int history_size() { return 3; }
+  static V3<double> shear_force(const double* h) { return {h[0], h[1], h[2]}; }  // history: Fs on j
   static std::vector<ParamInfo> parameters() {
     ParamInfo G{"G", "Pa", 1e3, 1e13, 0.0, true, "particle shear modulus (as the hertz law's)"};
     ParamInfo nu{"nu", "1", 0.0, 0.499, 0.25, false, "particle Poisson's ratio"};

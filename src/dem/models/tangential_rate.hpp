@@ -28,6 +28,7 @@ struct RateTangential {
   static constexpr Slot kSlot = Slot::tangential;
   static constexpr const char* kName = "rate_friction";
   static constexpr int history_size() { return 3; }
+  static V3<double> shear_force(const double* h) { return {h[0], h[1], h[2]}; }  // history: Fs on j
   static constexpr bool kConstantStiffness = true;
   static constexpr bool kReadsPhysicalClock = true;
   static std::vector<ParamInfo> parameters() {
