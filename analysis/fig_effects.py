@@ -12,7 +12,7 @@ import style
 def figure(study, outdir):
     e = study.effects
     rows = len(e.get("factor", []))
-    fig, ax = style.plt.subplots(figsize=(7.0, 0.9 + 0.42 * max(rows, 1)))
+    fig, ax = style.plt.subplots(figsize=(7.0, 1.6 + 0.42 * max(rows, 1)))
     if rows == 0:
         ax.text(0.5, 0.5, "no factor with two levels and no sampled parameter: no main effect",
                 ha="center", va="center", transform=ax.transAxes)
@@ -34,10 +34,11 @@ def figure(study, outdir):
             continue
         lo_d = lo if math.isfinite(lo) else v - 10
         hi_d = hi if math.isfinite(hi) else v + 10
-        ax.errorbar([v], [y], xerr=[[v - lo_d], [hi_d - v]], fmt="o", color="C3", capsize=3)
+        bar = ax.errorbar([v], [y], xerr=[[v - lo_d], [hi_d - v]], fmt="o", color="C3", capsize=3)
+        bar[0].set_gid(f"effect-{k}")
     ax.axvline(0, color="0.3", lw=0.8)
     ax.set_yticks(ys)
     ax.set_yticklabels(names, fontsize=7.5)
     ax.set_ylim(-0.7, rows - 0.3)
-    ax.set_xlabel("change of ln N_L, mean over packings with its 95% CI (0: no effect; -0.69: N_L halved)")
+    ax.set_xlabel("change of ln N_L: mean over packings, 95% CI\n(0: no effect; -0.69: N_L halved)")
     return style.save(fig, outdir, "effects")

@@ -1,6 +1,7 @@
 """The q-eps_a hysteresis loops and the effective stress path q-p' of one representative
 replica per condition: the liquefied cyclic replica whose N_L is nearest the condition's median
-(on the log scale), else its first replica that ran; named in the panel's title."""
+(on the log scale; the summary's N_L is the log-normal median, or the sample median), else its
+first replica that ran; named in the panel's title."""
 import math
 
 import numpy as np
@@ -20,7 +21,7 @@ def representative(study, condition):
         N = float(t["N_L"][row])
         d = abs(math.log(N / median)) if median > 0 and N > 0 else math.inf
         if d < best_d:
-            best, best_d = (row, rep, f"N_L {N:.3g}, nearest the median {median:.3g}"), d
+            best, best_d = (row, rep, f"N_L {N:.3g}, nearest the condition's N_L estimate {median:.3g}"), d
     if best:
         return best
     for row, rep in rows:
@@ -34,7 +35,7 @@ def figure(study, outdir):
     labels = style.condition_labels(study)
     fig, ax = style.plt.subplots(n, 2, figsize=(8.0, 2.7 * n), squeeze=False)
     for c in range(n):
-        col = style.colour(c)
+        col = style.colour(c, n)
         pick = representative(study, c)
         a, b = ax[c]
         if pick is None:

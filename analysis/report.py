@@ -57,7 +57,7 @@ class Page:
         v = float(value) * scale
         why = ""
         if math.isnan(v):
-            why = self.s.nan_reasons.get(path, "")
+            why = row_reason(self.s.nan_reasons.get(path, ""), row)
         title = f' title="{html.escape(why)}"' if why else ""
         return (f'<span class="num" data-h5="{path}" data-row="{row}" data-scale="{scale:g}"{title}>'
                 f"{fmt(v, digits)}</span>")
@@ -72,6 +72,16 @@ class Page:
         self.parts.append(text)
 
 
+def row_reason(reasons, row):
+    """The part of a dataset's nan_reason that names this row ("why (conditions 0, 2); ...")."""
+    import re
+    for part in reasons.split("; "):
+        m = re.search(r"\((?:conditions?|curves?|effects?|elements?) ([0-9, ]+)\)\s*$", part)
+        if m and row in [int(x) for x in m.group(1).split(",") if x.strip()]:
+            return part[:m.start()].strip()
+    return reasons
+
+
 def table(head, rows):
     h = "".join(f"<th>{x}</th>" for x in head)
     body = "".join("<tr>" + "".join(f"<td>{x}</td>" for x in r) + "</tr>" for r in rows)
@@ -84,6 +94,8 @@ def model_status(study):
     import re
     materials, rates, sizes = set(), set(), set()
     for rep in study.replicas.values():
+        if rep.status != "ok":
+            continue  # a failed replica's particle count may be 0: it says nothing of the specimen
         y = rep.resolved
         m = re.search(r"^material:\n  name: (\S+)", y, re.M)
         f = re.search(r"^material_file: (\S+)", y, re.M)
@@ -115,7 +127,7 @@ def condition_table(p):
     labels = style.condition_labels(s)
     rows = []
     for i in range(s.n_conditions):
-        sw = f'<span class="swatch" style="background:{_hex(style.colour(i))}"></span>'
+        sw = f'<span class="swatch" style="background:{_hex(style.colour(i, s.n_conditions))}"></span>'
         rows.append([sw + html.escape(labels[i]),
                      p.num("/conditions/CSR", i, c["CSR"][i]),
                      p.num("/conditions/sigma3", i, c["sigma3"][i], 1e-3),
@@ -132,7 +144,7 @@ def condition_table(p):
                      p.num("/summary/conditions/lognormal_gof_p", i, m["lognormal_gof_p"][i])])
     return table(["condition", "CSR", "sigma'_3c (kPa)", "cycle limit", "n", "liquefied", "censored", "failed",
                   "flow on first load", "N_L [95% CI] (cycles)", "estimate", "Kaplan-Meier median [95% CI]",
-                  "peak r_u [95% CI]", "log-normal fit p"], rows)
+                  "peak r_u, mean [t 95% CI]", "log-normal fit p"], rows)
 
 
 def curve_table(p):
@@ -184,11 +196,14 @@ def replica_table(p):
             mark = "censored (N_L &gt; limit)"
         else:
             mark = "liquefied" if t["liquefied"][i] else "-"
+        ok = t["status"][i] == "ok"
+        n_l = p.num("/replica_table/N_L", i, t["N_L"][i]) if ok else "-"
+        if ok and t["censored"][i]:
+            n_l = "&gt; " + n_l
         rows.append([p.num("/replica_table/condition", i, t["condition"][i]),
                      p.num("/replica_table/packing", i, t["packing"][i]),
-                     f"<code>{html.escape(t['id'][i])}</code>", mark,
-                     p.num("/replica_table/N_L", i, t["N_L"][i]),
-                     p.num("/replica_table/ru_peak", i, t["ru_peak"][i])])
+                     f"<code>{html.escape(t['id'][i])}</code>", mark, n_l,
+                     p.num("/replica_table/ru_peak", i, t["ru_peak"][i]) if ok else "-"])
     return table(["condition", "packing", "replica", "outcome", "N_L (cycles)", "peak r_u"], rows)
 
 
@@ -250,7 +265,12 @@ def main(argv=None):
            "<section><h2>Model status</h2>" + model_status(study) + "</section>",
            "<section><h2>Conditions</h2>" + condition_table(p) +
            "<p>N_L: cycles to liquefaction over the cyclic replicas (flow on first load counted apart and kept "
-           "out); a dash is a value that does not apply (hover for why); inf an unbounded side.</p></section>",
+           "out). Estimate: <b>t</b> the geometric mean with the t interval of ln N_L (nothing censored); "
+           "<b>censored_profile</b> the censored log-normal median with its profile interval; "
+           "<b>order_statistics</b> the sample median with its distribution-free interval. Peak r_u: the mean "
+           "over the replicas that ran, with a t interval (r_u is at most 1 and a replica stops at its "
+           "criterion, so an edge above 1 says the interval is wide, not that r_u can be). A dash is a "
+           "value that does not apply (hover for why); inf an unbounded side.</p></section>",
            "<section><h2>Resistance curves</h2>" + curve_table(p) + "</section>",
            "<section><h2>Main effects</h2>" + effect_table(p) + "</section>",
            "<section><h2>Figures</h2><div class=\"grid\">"]

@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import FuncFormatter, MaxNLocator, NullFormatter  # noqa: E402,F401
 
 MAX_OVERLAID = 8  # more conditions than this: one facet per condition
 
@@ -19,10 +20,14 @@ plt.rcParams.update({
 })
 
 
-def colour(i):
-    """The colour of condition i, the same in every figure."""
-    cmap = plt.get_cmap("tab10" if i < 10 else "tab20")
-    return cmap(i % (10 if i < 10 else 20))
+def colour(i, n):
+    """The colour of condition i of n, the same in every figure: tab10 up to 10 conditions,
+    tab20's dark then light shades up to 20, evenly spaced hues of turbo beyond."""
+    if n <= 10:
+        return plt.get_cmap("tab10")(i)
+    if n <= 20:
+        return plt.get_cmap("tab20")(2 * i if i < 10 else 2 * (i - 10) + 1)
+    return plt.get_cmap("turbo")(0.05 + 0.9 * i / (n - 1))
 
 
 def condition_labels(study):
@@ -109,18 +114,15 @@ def history_band(histories, grid, least=2):
     return med, lo, hi, cnt
 
 
-def band_label(n):
-    """What the band of n replicas is: a 95% CI of the median from n = 6, else their range
-    (with its coverage of the median, 1 - 2^(1-n))."""
-    cover = median_interval(np.arange(n))[3] if n else 0.0
-    if n >= 6:
-        return f"band 95% CI of the median ({100 * cover:.1f}%)"
-    return f"band: range ({100 * cover:.1f}% CI of the median)"
+BAND_NOTE = ("thick line: median of the replicas still running (2 or more); band, pointwise: the "
+             "distribution-free 95% CI of that median where 6 or more run, their range where 2-5 "
+             "do (it holds the median with probability 1 - 2^(1-n): 50% at 2, 94% at 5)")
 
 
-def save(fig, outdir, stem):
+def save(fig, outdir, stem, layout=True):
     """PNG and SVG side by side; returns the PNG's file name."""
-    fig.tight_layout()
+    if layout:
+        fig.tight_layout()
     fig.savefig(os.path.join(outdir, stem + ".png"))
     fig.savefig(os.path.join(outdir, stem + ".svg"))
     plt.close(fig)

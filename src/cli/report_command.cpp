@@ -43,7 +43,8 @@ std::string json_text(const std::string& s) {
   return out + "\"";
 }
 
-// The measured set's cyclic tests with an N_L, sigma_d and sigma'_3c, as {CSR, N_L, source, id}:
+// The measured set's cyclic tests with an N_L, sigma_d and sigma'_3c, as {CSR, N_L, source, id,
+// loading}:
 // CSR = sigma_d / (2 sigma'_3c), as the study's conditions define it.
 std::string write_measured_points(const std::string& file, const std::string& out_dir) {
   const io::MeasuredSet set = io::read_measured_set(file);
@@ -59,8 +60,20 @@ std::string write_measured_points(const std::string& file, const std::string& ou
     if (n == t.outcomes.end() || d == t.conditions.numbers.end() || s == t.conditions.numbers.end()) continue;
     const double N = n->second.central(), csr = d->second.central() / (2 * s->second.central());
     if (!std::isfinite(N) || !std::isfinite(csr)) continue;
+    // How it was loaded, for the legend: a point under another loading than the study's says so.
+    std::string loading;
+    if (const auto w = t.conditions.words.find("waveform"); w != t.conditions.words.end()) loading = w->second;
+    char buf[96];
+    if (const auto q = t.conditions.numbers.find("q_s"); q != t.conditions.numbers.end()) {
+      std::snprintf(buf, sizeof buf, "%sq_s/sigma'_3c %.3g", loading.empty() ? "" : ", ", q->second.central() / s->second.central());
+      loading += buf;
+    }
+    if (const auto fr = t.conditions.numbers.find("f"); fr != t.conditions.numbers.end()) {
+      std::snprintf(buf, sizeof buf, "%s%.3g Hz", loading.empty() ? "" : ", ", fr->second.central());
+      loading += buf;
+    }
     f << (first ? "" : ",") << "\n {\"CSR\": " << csr << ", \"N_L\": " << N << ", \"source\": "
-      << json_text(t.source) << ", \"id\": " << json_text(t.id) << "}";
+      << json_text(t.source) << ", \"id\": " << json_text(t.id) << ", \"loading\": " << json_text(loading) << "}";
     first = false;
   }
   f << "\n]\n";

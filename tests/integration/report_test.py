@@ -28,6 +28,30 @@ conditions:
 """
 
 
+def check_median_interval():
+    """analysis/style.median_interval: its ranks by hand (n = 6: [X_(1), X_(6)], 1 - 2/64; n = 10:
+    [X_(2), X_(9)], 1 - 22/1024; n = 5: the range, 1 - 2^-4), and its coverage of the median of an
+    exponential over 4000 samples of 8 (nominal 1 - 2 * 9/256 = 92.97%: at least that, within the
+    simulation's 3 sd of 0.4%)."""
+    sys.path.insert(0, os.path.join(HERE, "..", "..", "analysis"))
+    import numpy as np
+    import style
+    out = []
+    for n, lo, hi, cover in ((6, 0, 5, 1 - 2 / 64), (10, 1, 8, 1 - 22 / 1024), (5, 0, 4, 1 - 2 ** -4)):
+        x = np.arange(n, dtype=float) * 10
+        _, l, h, c = style.median_interval(x[::-1])
+        if (l, h) != (x[lo], x[hi]) or abs(c - cover) > 1e-12:
+            out.append(f"median_interval n={n}: [{l}, {h}] coverage {c}, expected [{x[lo]}, {x[hi]}] {cover}")
+    rng = np.random.default_rng(5)
+    hits = 0
+    for _ in range(4000):
+        _, l, h, c = style.median_interval(rng.exponential(size=8))
+        hits += l <= np.log(2) <= h
+    if not hits / 4000 >= c - 3 * (c * (1 - c) / 4000) ** 0.5:
+        out.append(f"median_interval covers the median in {hits / 40:.1f}% of samples of 8, nominal {100 * c:.1f}%")
+    return out
+
+
 def main(binary_dir, out_dir):
     os.makedirs(out_dir, exist_ok=True)
     study = os.path.join(out_dir, "report_marks.yaml")
@@ -55,7 +79,8 @@ def main(binary_dir, out_dir):
     if "report: figure: pore pressure ratio against cycles" not in r.stderr:
         failures.append("no progress line while rendering")
     page, f = report_check.check_files(report)
-    failures += f + report_check.check_numbers(h5, page)
+    failures += f + report_check.check_numbers(h5, page) + report_check.check_marks(h5, report)
+    failures += check_median_interval()
     expected = ["ru_cycles", "ru_life", "strain_cycles", "coordination", "porosity", "chains", "anisotropy",
                 "energies", "loops", "resistance", "effects"]
     for stem in expected:
@@ -83,7 +108,7 @@ def main(binary_dir, out_dir):
         if mark not in svg:
             failures.append(f"resistance figure has no legend entry '{mark}'")
     svg = open(os.path.join(report, "ru_cycles.svg")).read()
-    if "2 failed, no record" not in svg or "1 flow on first load" not in svg:
+    if "2 failed, not drawn" not in svg or "1 flow on first load" not in svg:
         failures.append("ru_cycles legend does not count the failed and flowed replicas")
     print(f"report_test: {len(page.refs)} files referenced, {len(page.numbers)} table numbers checked, "
           f"outcomes {kinds}")

@@ -1,7 +1,8 @@
 """Checks of a `liq report` directory against the study file it was made from, independent of
 analysis/ (plain h5py and html.parser): every file the page references exists and is not empty,
 and every number in its tables equals the dataset and row it names (data-h5, data-row, times
-data-scale) at the precision printed. Then, where Chromium can run, the page as a browser
+data-scale) at the precision printed, under the header of that dataset and in its row; every
+replica, fitted curve and effect has its mark in the figures (their SVG ids). Then, where Chromium can run, the page as a browser
 renders it: every image loaded (naturalWidth > 0) and no console error.
 
     /usr/bin/python3 tests/support/report_check.py STUDY.h5 REPORT_DIR [--browser]
@@ -16,13 +17,39 @@ import sys
 import h5py
 
 
+# The dataset each table header may show (its name without _lo/_hi): a number under a header
+# must come from that header's dataset, so a column filled from the wrong dataset fails.
+HEADERS = {
+    "CSR": "CSR", "sigma'_3c (kPa)": "sigma3", "cycle limit": "cycle_limit", "n": "n", "liquefied": "liquefied",
+    "censored": "censored", "failed": "failed", "flow on first load": "flow_first_load",
+    "N_L [95% CI] (cycles)": "N_L", "Kaplan-Meier median [95% CI]": "km_median",
+    "peak r_u, mean [t 95% CI]": "ru_peak", "log-normal fit p": "lognormal_gof_p", "CSR levels": "levels",
+    "replicas": "replicas", "packings": "packings", "flow (left out)": "flow_first_load", "a [95% CI]": "a",
+    "b [95% CI]": "b", "CRR15 [95% CI]": "CRR15", "sigma of ln N_L within packings": "sigma_lnN",
+    "sd of ln N_L between packings": "tau_packing", "pairs": "pairs", "censored pairs": "censored_pairs",
+    "change of ln N_L [95% CI]": "change_lnN", "condition": "condition", "packing": "packing",
+    "N_L (cycles)": "N_L", "peak r_u": "ru_peak",
+}
+
+
 class Page(html.parser.HTMLParser):
     def __init__(self):
         super().__init__()
         self.refs, self.numbers, self._num = [], [], None
+        self.headers, self._th, self.column, self.table, self.tr = [], None, -1, -1, -1
 
     def handle_starttag(self, tag, attrs):
         a = dict(attrs)
+        if tag == "table":
+            self.table += 1
+            self.headers, self.tr = [], -1
+        if tag == "th":
+            self._th = ""
+        if tag == "tr":
+            self.column = -1
+            self.tr += 1
+        if tag == "td":
+            self.column += 1
         if tag == "img" and "src" in a:
             self.refs.append(a["src"])
         if tag == "a" and "href" in a and "://" not in a["href"] and not a["href"].startswith("#"):
@@ -35,10 +62,16 @@ class Page(html.parser.HTMLParser):
     def handle_data(self, data):
         if self._num is not None:
             self._num[3] += data
+        if self._th is not None:
+            self._th += data
 
     def handle_endtag(self, tag):
+        if tag == "th" and self._th is not None:
+            self.headers.append(self._th.strip())
+            self._th = None
         if tag == "span" and self._num is not None:
-            self.numbers.append(tuple(self._num))
+            header = self.headers[self.column] if 0 <= self.column < len(self.headers) else ""
+            self.numbers.append(tuple(self._num) + (header, self.table, self.tr))
             self._num = None
 
 
@@ -73,13 +106,63 @@ def check_files(report_dir):
 
 
 def check_numbers(study, page):
+    """Each number against its dataset and row; its dataset against its column's header; its row
+    against its table row (row k of a table shows element k)."""
     failures = []
     with h5py.File(study, "r") as f:
-        for path, row, scale, text in page.numbers:
+        for path, row, scale, text, header, table, tr in page.numbers:
             v = f[path][()][row]
             value = float(v) * scale
             if not printed_equal(text, value):
                 failures.append(f"{path}[{row}] = {value!r} printed as {text!r}")
+            base = path.rsplit("/", 1)[-1]
+            for suffix in ("_lo", "_hi"):
+                base = base[: -len(suffix)] if base.endswith(suffix) else base
+            if HEADERS.get(header) != base:
+                failures.append(f"{path}[{row}] shown under the header {header!r} of table {table}")
+            if row != tr - 1:  # tr 0 is the header row
+                failures.append(f"{path}[{row}] shown in row {tr - 1} of table {table}")
+    return failures
+
+
+def check_marks(study, report_dir):
+    """Every replica of a cyclic condition has its mark in the resistance figure (by its SVG id:
+    liquefied, censored, flow or failed, and its table row), every fitted curve its line, band and
+    CRR15, every estimable effect its bar, and every condition with a record its median in
+    ru_cycles."""
+    import re
+    failures = []
+
+    def ids(name):
+        with open(os.path.join(report_dir, name)) as fh:
+            return set(re.findall(r'id="([^"]+)"', fh.read()))
+
+    res, eff, ru = ids("resistance.svg"), ids("effects.svg"), ids("ru_cycles.svg")
+    with h5py.File(study, "r") as f:
+        t = f["replica_table"]
+        text = lambda d: [x.decode() if isinstance(x, bytes) else x for x in d[()]]  # noqa: E731
+        status, test = text(t["status"]), text(f["conditions/test"])
+        cond = t["condition"][()]
+        for row in range(len(status)):
+            if test[cond[row]] != "cyclic":
+                continue
+            kind = ("failed" if status[row] != "ok" else "flow" if t["flow_first_load"][row]
+                    else "censored" if t["censored"][row] else "liquefied")
+            if f"{kind}-{row}" not in res:
+                failures.append(f"replica {row} ({kind}) has no mark in resistance.svg")
+        cv = f["summary/curves"]
+        for k, fitted in enumerate(cv["fitted"][()] if "fitted" in cv else []):
+            for mark in ("curve", "curve-band", "crr15"):
+                if fitted and f"{mark}-{k}" not in res:
+                    failures.append(f"fitted curve {k} has no {mark} in resistance.svg")
+        e = f["summary/effects"]
+        for k, ok in enumerate(e["identifiable"][()] if "identifiable" in e else []):
+            if ok and math.isfinite(e["change_lnN"][k]) and f"effect-{k}" not in eff:
+                failures.append(f"effect {k} has no bar in effects.svg")
+        for c in range(len(test)):
+            ran = [r for r in range(len(status)) if cond[r] == c and status[r] == "ok"]
+            if ran and f"ru_cycles-c{c}-p0-median" not in ru:
+                failures.append(f"condition {c} has no median in ru_cycles.svg")
     return failures
 
 
@@ -128,7 +211,7 @@ def check_browser(report_dir):
 def main(argv):
     study, report_dir = argv[1], argv[2]
     page, failures = check_files(report_dir)
-    failures += check_numbers(study, page)
+    failures += check_numbers(study, page) + check_marks(study, report_dir)
     print(f"report_check: {len(page.refs)} referenced files, {len(page.numbers)} table numbers checked")
     if "--browser" in argv:
         f, skip = check_browser(report_dir)
