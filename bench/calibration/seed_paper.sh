@@ -5,10 +5,14 @@
 # then runs the solution as shipped at a second, larger periodic size (--check-particles) and
 # prints each target's ratio between the sizes. Priors: E_c 0.2-1.2 GPa; mu 0.3-1.0 (Table 4's
 # 0.5 inside; the text's 1.7 outside: at E_c 4.5e8 mu 0.6 already doubles the mean peak q of mu
-# 0.5, README); no rolling resistance (the paper's model has none). The Jacobian's steps are 20%
-# of each prior width (E_c +-2e8, mu +-0.14): E_c prepares new packings at every trial point, and
-# at 5% (+-5e7) the change of the initial modulus it makes (~6%) is below the packings' noise
-# (measured: E_c 5.5e8 and 6e8 gave 85.8 +- 8.6 and 77.7 +- 7.7 MPa on 8 packings).
+# 0.5, README); no rolling resistance (the paper's model has none). The fit is a response surface
+# (--method surface): E_c prepares new packings at every trial point, so the model is not smooth
+# in it (0.03% apart: 333 and 291 kPa) and the trust-region fit of the first attempt could not
+# converge (README); the surface runs a 3x3 design of E_c 3.5e8-8.5e8 and mu 0.375-0.725 (half-span
+# 0.25 prior widths about the start), fits ln peak q and ln E_i as planes, solves them for the
+# targets and checks the solution with one more ensemble. `--method lm --step-fraction 0.2` runs
+# the first attempt again (steps of 20% of each prior width: at 5% E_c's change of the initial
+# modulus, ~6%, is below the packings' noise).
 # Usage: bash bench/calibration/seed_paper.sh [packings] [check particles] [install] [calibrate options ...]
 # defaults: 8 packings, check at 2000 spheres; `install` copies the calibrated material to
 # configs/materials/silty_sand_calibrated.yaml (the full run only). Later arguments go to liq
@@ -32,7 +36,7 @@ start=$(date +%s)
 rc=0
 mpirun -np 2 --oversubscribe build/liq calibrate --measured configs/measured/seed_paper.yaml \
   --study "$out/study.yaml" \
-  --free material.contact.normal.E_c=2e8:1.2e9:6e8 --free material.contact.tangential.mu=0.3:1.0:0.55 --step-fraction 0.2 \
+  --free material.contact.normal.E_c=2e8:1.2e9:6e8 --free material.contact.tangential.mu=0.3:1.0:0.55 --method surface \
   --check-particles "$check" --resume "$@" -o "$out/cal.h5" || rc=$?
 echo "== liq calibrate: exit $rc after $(( $(date +%s) - start )) s ($packings packings, check at $check spheres)"
 case $rc in

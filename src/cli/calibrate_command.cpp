@@ -38,9 +38,14 @@ std::string show(const std::string& name, double x) {
 void report(const loop::CuCalibrationRequest& r, const loop::CuCalibrationOutcome& o) {
   const auto& f = o.fit;
   if (!f.value.empty()) {
-    std::printf("\nfitted (%s after %ld iterations, %zu trials; chi2 %.3g -> %.3g, %ld degrees of freedom):\n",
-                f.converged ? "converged" : "NOT converged", f.iterations, o.trials.size(), f.chi2_before,
-                f.chi2_after, f.dof);
+    if (r.method == "surface")
+      std::printf("\nfitted (%s: a response surface over %ld design points and its check, %zu trials; chi2 at the "
+                  "centre %.3g -> at the solution %.3g, %ld degrees of freedom):\n",
+                  f.refused ? "refused" : "solved", f.iterations, o.trials.size(), f.chi2_before, f.chi2_after, f.dof);
+    else
+      std::printf("\nfitted (%s after %ld iterations, %zu trials; chi2 %.3g -> %.3g, %ld degrees of freedom):\n",
+                  f.converged ? "converged" : "NOT converged", f.iterations, o.trials.size(), f.chi2_before,
+                  f.chi2_after, f.dof);
     for (std::size_t j = 0; j < r.free.size(); ++j)
       std::printf("  %-36s %.6g  95%% [%.6g, %.6g]  (prior [%.6g, %.6g]%s)\n", r.free[j].key.c_str(), f.value[j],
                   j < f.lo95.size() ? f.lo95[j] : NAN, j < f.hi95.size() ? f.hi95[j] : NAN, r.free[j].lo,
@@ -136,6 +141,15 @@ void add_calibrate_command(CLI::App& app) {
       ->check(CLI::Range(0.05, 0.25))
       ->capture_default_str();
   cmd->add_option("--max-iterations", o->max_iterations, "of the minimiser")->check(CLI::Range(1, 200))->capture_default_str();
+  cmd->add_option("--method", r.method,
+                  "lm: trust-region fit (a model smooth in its parameters); surface: a response surface over a 3^k "
+                  "design (a stiffness that re-prepares the packings)")
+      ->check(CLI::IsMember({"lm", "surface"}))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
+      ->capture_default_str();
+  cmd->add_option("--surface-span", r.surface_span, "the surface design's half-span in prior widths")
+      ->check(CLI::Range(0.05, 0.5))
+      ->capture_default_str();
   cmd->add_option("--max-rounds", r.max_rounds, "fits with re-measured density limits")
       ->check(CLI::Range(1, 10))
       ->capture_default_str();
@@ -175,6 +189,10 @@ void add_calibrate_command(CLI::App& app) {
     if (r.scan_points) r.command_line += " --scan " + std::to_string(r.scan_points) + " --scan-span " + std::to_string(r.scan_span);
     if (r.check_particles) r.command_line += " --check-particles " + std::to_string(r.check_particles);
     if (r.freeze_preparation) r.command_line += " --freeze-preparation";
+    if (r.method != "lm") {
+      std::snprintf(b, sizeof b, " --method %s --surface-span %g", r.method.c_str(), r.surface_span);
+      r.command_line += b;
+    }
     r.command_line += " -o " + r.output;
     int rc = provided < MPI_THREAD_FUNNELED ? 5 : run(*o, rank);
     ensemble::sleeping_barrier(MPI_COMM_WORLD);

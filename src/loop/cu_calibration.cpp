@@ -624,7 +624,14 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
       ForwardModel model = [&](const std::vector<double>& p) {
         return runner.evaluate(p, "trial_" + std::to_string(++trial));
       };
-      out.fit = calibrate(params, targets, model, r.fit);
+      if (r.method == "surface") {
+        SurfaceOptions so;
+        so.span = r.surface_span;
+        so.max_sd_in_widths = r.fit.max_sd_in_widths;
+        out.fit = fit_response_surface(params, targets, model, so);
+      } else {
+        out.fit = calibrate(params, targets, model, r.fit);
+      }
       for (long k = base; k < trial; ++k) out.trial_round.push_back(round);
       out.trials.insert(out.trials.end(), out.fit.trials.begin(), out.fit.trials.end());
       if (out.fit.refused || !out.fit.converged) break;

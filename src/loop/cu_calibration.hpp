@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "loop/calibration.hpp"
+#include "loop/response_surface.hpp"
 
 namespace liq::loop {
 
@@ -37,6 +38,11 @@ struct CuCalibrationRequest {
   std::vector<std::string> fixed;     // `key=value` for every trial (after the study's own)
   double default_cv = 0.10;           // a target's sd / value where the data set gives none
   CalibrationOptions fit;
+  // "lm": the trust-region fit (calibration.hpp), for a model smooth in its parameters (a
+  // friction that shears one packing); "surface": the response-surface fit
+  // (response_surface.hpp), for one that is not (a stiffness that re-prepares the packings).
+  std::string method = "lm";
+  double surface_span = 0.25;         // the design's half-span, in prior widths
   long max_rounds = 3;                // fits with re-measured density limits
   long scan_points = 0;               // >= 5: the objective along each free direction at the solution
   double scan_span = 0.2;             // the scan's half-span, in prior widths

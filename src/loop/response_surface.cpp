@@ -1,0 +1,255 @@
+#include "loop/response_surface.hpp"
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace liq::loop {
+namespace {
+
+double width(const FreeParameter& p) { return p.hi - p.lo; }
+
+std::string fmt(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
+// The parameters x (in design units, (p - c)/w) at which the plane b0 + B x meets the targets'
+// logs z, weighted by their sd s; false when B does not determine x.
+bool solve(const Eigen::VectorXd& b0, const Eigen::MatrixXd& B, const Eigen::VectorXd& z, const Eigen::VectorXd& s,
+           Eigen::VectorXd& x) {
+  const Eigen::MatrixXd Bw = s.cwiseInverse().asDiagonal() * B;
+  const Eigen::VectorXd rw = s.cwiseInverse().asDiagonal() * (z - b0);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Bw, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto sv = svd.singularValues();
+  if (sv.size() == 0 || !(sv(sv.size() - 1) > 1e-12 * std::max(sv(0), 1e-300))) return false;
+  x = svd.solve(rw);
+  return x.allFinite();
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double h = q * double(v.size() - 1);
+  const std::size_t k = std::size_t(h);
+  return k + 1 < v.size() ? v[k] + (h - double(k)) * (v[k + 1] - v[k]) : v.back();
+}
+
+}  // namespace
+
+CalibrationResult fit_response_surface(const std::vector<FreeParameter>& parameters,
+                                       const std::vector<Target>& targets, const ForwardModel& model,
+                                       const SurfaceOptions& o, SurfaceDetail* detail) {
+  if (parameters.empty()) throw std::invalid_argument("no free parameter");
+  if (!(o.span > 0 && o.span <= 0.5)) throw std::invalid_argument("the design's half-span must be in (0, 0.5] prior widths");
+  for (const auto& p : parameters)
+    if (!(p.hi > p.lo) || p.start < p.lo || p.start > p.hi)
+      throw std::invalid_argument("parameter '" + p.key + "': the prior needs lo < hi and the start inside it");
+  for (const auto& t : targets)
+    if (!(t.value > 0) || !(t.sigma > 0))
+      throw std::invalid_argument("target '" + t.name + "': the surface fits logs, so it needs a value > 0 and a sigma > 0");
+  const std::size_t m = parameters.size(), n = targets.size();
+  CalibrationResult out;
+  SurfaceDetail d;
+  if (m > n) {  // the ill-posed rule's first clause
+    out.refused = out.ill_posed = true;
+    out.reason = identifiability(std::vector<std::vector<double>>(n, std::vector<double>(m, 0)),
+                                 std::vector<double>(n, 1.0), parameters, o.max_sd_in_widths)
+                     .reason;
+    return out;
+  }
+
+  // The design: 3^m points about the start, the box shifted inside the prior; the centre first.
+  std::vector<double> c(m), w(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    w[j] = width(parameters[j]);
+    c[j] = std::clamp(parameters[j].start, parameters[j].lo + o.span * w[j], parameters[j].hi - o.span * w[j]);
+  }
+  std::size_t K = 1;
+  for (std::size_t j = 0; j < m; ++j) K *= 3;
+  std::vector<std::vector<double>> X;  // design units, -span, 0, +span
+  for (std::size_t k = 0; k < K; ++k) {
+    std::vector<double> x(m);
+    std::size_t code = (k + K / 2) % K;  // k = 0 is the centre (code K/2: every digit 1)
+    for (std::size_t j = 0; j < m; ++j, code /= 3) x[j] = (double(code % 3) - 1.0) * o.span;
+    X.push_back(x);
+  }
+  auto at = [&](const std::vector<double>& x) {
+    std::vector<double> p(m);
+    for (std::size_t j = 0; j < m; ++j) p[j] = c[j] + x[j] * w[j];
+    return p;
+  };
+  auto chi2_of = [&](const Prediction& y) {
+    double s = 0;
+    for (std::size_t i = 0; i < n; ++i) s += std::pow((y.value[i] - targets[i].value) / std::hypot(targets[i].sigma, y.se[i]), 2);
+    return s;
+  };
+  std::vector<Prediction> Y;
+  for (const auto& x : X) {
+    const std::vector<double> p = at(x);
+    Prediction y = model(p);
+    if (y.value.size() != n || y.se.size() != n) throw std::runtime_error("the forward model returned the wrong number of targets");
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(y.value[i] > 0))
+        throw std::runtime_error("target '" + targets[i].name + "' predicted " + fmt(y.value[i]) +
+                                 " at a design point: the surface fits logs and needs positive predictions");
+    out.trials.push_back({p, y.value, chi2_of(y)});
+    d.design.push_back(p);
+    Y.push_back(std::move(y));
+  }
+  out.before = Y.front().value;
+  out.chi2_before = out.trials.front().chi2;
+
+  // Each target's plane by weighted least squares on ln y.
+  Eigen::MatrixXd A(K, m + 1);
+  for (std::size_t k = 0; k < K; ++k) {
+    A(k, 0) = 1;
+    for (std::size_t j = 0; j < m; ++j) A(k, j + 1) = X[k][j];
+  }
+  const long dof = long(K) - long(m + 1);
+  Eigen::VectorXd b0(n), se_mean(n);
+  Eigen::MatrixXd B(n, m);
+  std::vector<Eigen::MatrixXd> cov(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::VectorXd y(K), wgt(K);
+    double se2 = 0;
+    bool exact = true;
+    for (std::size_t k = 0; k < K; ++k) {
+      y(k) = std::log(Y[k].value[i]);
+      const double s = Y[k].se[i] / Y[k].value[i];
+      exact = exact && !(s > 0);
+      wgt(k) = s > 0 ? 1 / (s * s) : 1;
+      se2 += s * s;
+    }
+    if (exact) wgt.setOnes();
+    se_mean(i) = std::sqrt(se2 / double(K));
+    const Eigen::MatrixXd AtW = A.transpose() * wgt.asDiagonal();
+    const Eigen::MatrixXd info = AtW * A;
+    const Eigen::VectorXd beta = info.ldlt().solve(AtW * y);
+    const Eigen::VectorXd r = y - A * beta;
+    const double chi2 = r.dot(wgt.asDiagonal() * r);
+    Eigen::MatrixXd C = info.inverse();
+    const double per_dof = dof > 0 ? chi2 / double(dof) : 1.0;
+    // An exact model's scale is its residual variance; a noisy one's, its se unless the points
+    // scatter more about the plane than their se say.
+    C *= exact ? per_dof : std::max(1.0, per_dof);
+    if (o.common_packings && !exact) C(0, 0) += se2 / double(K);
+    b0(i) = beta(0);
+    for (std::size_t j = 0; j < m; ++j) B(i, j) = beta(j + 1);
+    cov[i] = C;
+    d.coefficients.push_back(std::vector<double>(beta.data(), beta.data() + beta.size()));
+    std::vector<double> se(m + 1);
+    for (std::size_t q = 0; q <= m; ++q) se[q] = std::sqrt(C(q, q));
+    d.coefficient_se.push_back(se);
+    d.chi2_per_dof.push_back(per_dof);
+  }
+  Eigen::VectorXd z(n), s(n);
+  for (std::size_t i = 0; i < n; ++i) z(i) = std::log(targets[i].value), s(i) = targets[i].sigma / targets[i].value;
+
+  Eigen::VectorXd x_hat;
+  if (!solve(b0, B, z, s, x_hat)) {
+    out.refused = out.ill_posed = true;
+    out.reason = "the surface's slopes do not determine the parameters (its slope matrix is singular)";
+    if (detail) *detail = d;
+    return out;
+  }
+  std::vector<double> p_hat(m);
+  std::string outside;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double p = c[j] + x_hat(j) * w[j];
+    d.extrapolated = d.extrapolated || std::abs(x_hat(j)) > o.span * (1 + 1e-9);
+    if (p < parameters[j].lo || p > parameters[j].hi)
+      outside += (outside.empty() ? "" : "; ") + parameters[j].key + " = " + fmt(p) + " (prior " +
+                 fmt(parameters[j].lo) + " to " + fmt(parameters[j].hi) + ")";
+    p_hat[j] = std::clamp(p, parameters[j].lo, parameters[j].hi);
+  }
+
+  // Parametric bootstrap: the coefficients from their covariance, the targets from their sigma.
+  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(rng.get(), o.seed);
+  std::vector<Eigen::MatrixXd> L(n);
+  for (std::size_t i = 0; i < n; ++i) {  // a square root of each covariance (zero for an exact model)
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov[i]);
+    L[i] = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  }
+  std::vector<std::vector<double>> draws(m);
+  for (long k = 0; k < o.draws; ++k) {
+    Eigen::VectorXd b0d(n), zd(n);
+    Eigen::MatrixXd Bd(n, m);
+    for (std::size_t i = 0; i < n; ++i) {
+      Eigen::VectorXd e(m + 1);
+      for (std::size_t q = 0; q <= m; ++q) e(q) = gsl_ran_ugaussian(rng.get());
+      const Eigen::VectorXd beta = Eigen::Map<const Eigen::VectorXd>(d.coefficients[i].data(), long(m + 1)) + L[i] * e;
+      b0d(i) = beta(0);
+      for (std::size_t j = 0; j < m; ++j) Bd(i, j) = beta(j + 1);
+      zd(i) = z(i) + s(i) * gsl_ran_ugaussian(rng.get());
+    }
+    Eigen::VectorXd xd;
+    if (!solve(b0d, Bd, zd, s, xd)) {
+      ++d.failed_draws;
+      continue;
+    }
+    for (std::size_t j = 0; j < m; ++j) draws[j].push_back(c[j] + xd(j) * w[j]);
+  }
+
+  // The model at the solution: the fit's check, and the se of the ill-posed rule.
+  const Prediction y = model(p_hat);
+  out.trials.push_back({p_hat, y.value, chi2_of(y)});
+  out.value = p_hat;
+  out.after = y.value;
+  out.chi2_after = out.trials.back().chi2;
+  out.dof = long(n) - long(m);
+  out.iterations = long(K);
+  std::vector<std::vector<double>> J(n, std::vector<double>(m)), J_sd(n, std::vector<double>(m));
+  std::vector<double> s_rule(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double yi = std::exp(b0(i) + B.row(long(i)).dot(x_hat));
+    s_rule[i] = std::hypot(targets[i].sigma, yi * se_mean(i));
+    for (std::size_t j = 0; j < m; ++j) {
+      J[i][j] = yi * B(long(i), long(j)) / w[j];
+      J_sd[i][j] = yi * d.coefficient_se[i][j + 1] / w[j];
+    }
+  }
+  const Identifiability rule = identifiability(J, s_rule, parameters, o.max_sd_in_widths, J_sd);
+  for (std::size_t j = 0; j < m; ++j) {
+    const auto& v = draws[j];
+    const double mean = v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+    double ss = 0;
+    for (double x : v) ss += (x - mean) * (x - mean);
+    out.sd.push_back(v.size() > 1 ? std::sqrt(ss / double(v.size() - 1)) : std::numeric_limits<double>::infinity());
+    out.lo95.push_back(v.empty() ? parameters[j].lo : std::max(parameters[j].lo, quantile(v, 0.025)));
+    out.hi95.push_back(v.empty() ? parameters[j].hi : std::min(parameters[j].hi, quantile(v, 0.975)));
+  }
+  out.quantile = 1.959964;  // percentile intervals; the figure the trust-region fit reports
+  std::string wide;
+  for (std::size_t j = 0; j < m; ++j)
+    if (out.sd[j] > o.max_sd_in_widths * w[j])
+      wide += (wide.empty() ? "'" : ", '") + parameters[j].key + "' to " + fmt(out.sd[j] / w[j]);
+  if (!rule.ok) {
+    out.refused = out.ill_posed = true;
+    out.reason = "at the solution: " + rule.reason;
+  } else if (double(d.failed_draws) > 0.05 * double(o.draws)) {
+    out.refused = out.ill_posed = true;
+    out.reason = "the surface has no solution in " + std::to_string(d.failed_draws) + " of " + std::to_string(o.draws) +
+                 " bootstrap draws: its slopes are not determined";
+  } else if (!wide.empty()) {
+    out.refused = out.ill_posed = true;
+    out.reason = "determined only " + wide + " of its prior width (bootstrap standard deviation; the bound is " +
+                 fmt(o.max_sd_in_widths) + ")";
+  } else if (!outside.empty()) {
+    out.refused = true;
+    out.reason = "the surface meets the targets outside the prior: " + outside + "; the best point inside is reported";
+  }
+  out.converged = !out.refused;
+  if (detail) *detail = d;
+  return out;
+}
+
+}  // namespace liq::loop

@@ -1,0 +1,173 @@
+// The response-surface fit of `liq calibrate --method surface` (loop/response_surface.hpp) on
+// analytic forward models shaped like the seed paper's CU targets (peak q and initial modulus
+// against a contact modulus E_c and the friction mu: d ln q/d mu ~ 6, d ln E_i/d mu ~ 1,
+// d ln q/d E_c and d ln E_i/d E_c ~ 0.5 per 6e8 Pa): an exact one, recovered exactly; noisy
+// ones whose noise is fresh at every evaluation (no two points smooth together, as when E_c
+// re-prepares the packings), whose 95% intervals must cover the truth at their nominal rate
+// (shown by simulation), with the noise independent between points and shared by them (common
+// packings: the intercept then carries it, and leaving that out under-covers); and the requests
+// it must refuse.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "loop/response_surface.hpp"
+
+namespace liq::loop {
+namespace {
+
+const double kEc = 6e8, kMu = 0.6;
+// ln y exactly linear in the parameters, so a plane is the model and only noise is estimated.
+std::vector<double> truth_of(const std::vector<double>& p) {
+  const double e = (p[0] - kEc) / kEc, f = p[1] - kMu;
+  return {285e3 * std::exp(0.5 * e + 6.0 * f), 98e6 * std::exp(0.5 * e + 0.95 * f)};
+}
+
+std::vector<FreeParameter> priors() { return {{"E_c", 2e8, 1.2e9, 6e8}, {"mu", 0.3, 1.0, 0.55}}; }
+
+std::vector<Target> targets_at(const std::vector<double>& p, double cv, std::mt19937_64* rng = nullptr) {
+  auto y = truth_of(p);
+  std::normal_distribution<double> g(0, 1);
+  if (rng)
+    for (auto& v : y) v *= std::exp(cv * g(*rng));
+  return {{"peak_q", y[0], cv * y[0]}, {"initial_modulus", y[1], cv * y[1]}};
+}
+
+TEST(ResponseSurface, ExactLogLinearModelIsRecoveredExactly) {
+  const std::vector<double> p_true{7.2e8, 0.63};
+  const auto model = [](const std::vector<double>& p) { return Prediction{truth_of(p), {0.0, 0.0}, {}}; };
+  SurfaceDetail d;
+  const CalibrationResult r = fit_response_surface(priors(), targets_at(p_true, 0.1), model, {}, &d);
+  ASSERT_FALSE(r.refused) << r.reason;
+  EXPECT_NEAR(r.value[0], p_true[0], 1e-6 * p_true[0]);
+  EXPECT_NEAR(r.value[1], p_true[1], 1e-9);
+  EXPECT_EQ(d.design.size(), 9u);
+  EXPECT_EQ(r.trials.size(), 10u);  // the design and the check at the solution
+  EXPECT_FALSE(d.extrapolated);
+  EXPECT_NEAR(d.coefficients[0][2], 6.0 * 0.7, 1e-9);  // d ln q per design unit: 6 per unit mu times its prior width 0.7
+  EXPECT_LT(r.chi2_after, 1e-12);
+  // The intervals are the targets' 10% carried through the slopes: mu's sd from ln q's 0.1 and
+  // ln E_i's 0.1 through the 2x2 inverse, about 0.02.
+  EXPECT_GT(r.sd[1], 0.01);
+  EXPECT_LT(r.sd[1], 0.04);
+  EXPECT_LT(r.lo95[1], p_true[1]);
+  EXPECT_GT(r.hi95[1], p_true[1]);
+}
+
+// Coverage over fits: each fit draws its targets (10% lab scatter) and its model noise.
+// shared: the model's noise is one draw per fit, common to every design point (common
+// packings), plus a small independent part; else independent at every point.
+struct Coverage {
+  int covered[2] = {0, 0}, fits = 0, refused = 0;
+};
+Coverage coverage(bool shared, bool common_packings, int fits, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0, 1);
+  const std::vector<double> p_true{6.6e8, 0.62};
+  // ln-scale se of a point's ensemble mean, the DEM's on 8 packings of 600 spheres: 0.3-0.7 for
+  // peak q, 0.07 for the initial modulus.
+  const double se[2] = {0.35, 0.07};
+  Coverage c;
+  SurfaceOptions o;
+  o.common_packings = common_packings;
+  o.draws = 1000;
+  for (int k = 0; k < fits; ++k) {
+    const auto t = targets_at(p_true, 0.1, &rng);
+    double delta[2] = {se[0] * g(rng), se[1] * g(rng)};  // this fit's packings, for each target
+    const auto model = [&](const std::vector<double>& p) {
+      auto y = truth_of(p);
+      double s[2];
+      for (int i = 0; i < 2; ++i) {
+        // shared: the packings' deviation common to every point, and a fifth of it fresh at each
+        y[i] *= std::exp(shared ? delta[i] + 0.2 * se[i] * g(rng) : se[i] * g(rng));
+        s[i] = (shared ? std::hypot(1.0, 0.2) : 1.0) * se[i];
+      }
+      return Prediction{y, {s[0] * y[0], s[1] * y[1]}, {}};
+    };
+    o.seed = seed + std::uint64_t(k);
+    const CalibrationResult r = fit_response_surface(priors(), t, model, o);
+    if (r.refused) {
+      ++c.refused;
+      continue;
+    }
+    ++c.fits;
+    for (int j = 0; j < 2; ++j) c.covered[j] += r.lo95[j] <= p_true[j] && p_true[j] <= r.hi95[j];
+  }
+  return c;
+}
+
+// 300 fits: a 95% interval's coverage has a Monte Carlo sd of 1.3%, so [90%, 99%] is nominal
+// within about 3.5 sd below and 3 above.
+// With fresh noise at every point (E_c re-preparing the packings) the slopes of ln peak q are
+// poorly determined (its se 0.35 against a change of 0.2 over the design in E_c): the rule refuses
+// some fits (bootstrap sd above half a prior width), and those it keeps must cover.
+TEST(ResponseSurface, IntervalsCoverAtTheirNominalRateWithIndependentNoise) {
+  const Coverage c = coverage(false, false, 300, 11);
+  std::printf("independent noise: %d fitted, %d refused; coverage E_c %.1f%%, mu %.1f%%\n", c.fits, c.refused,
+              100.0 * c.covered[0] / std::max(1, c.fits), 100.0 * c.covered[1] / std::max(1, c.fits));
+  ASSERT_GE(c.fits, 200) << c.refused << " refused";
+  for (int j = 0; j < 2; ++j) {
+    const double rate = double(c.covered[j]) / c.fits;
+    EXPECT_GE(rate, 0.90) << "parameter " << j;
+    EXPECT_LE(rate, 0.99) << "parameter " << j;
+  }
+}
+
+TEST(ResponseSurface, CommonPackingsEnterTheInterceptOrTheIntervalsUnderCover) {
+  const Coverage with = coverage(true, true, 300, 12);
+  const Coverage without = coverage(true, false, 300, 12);
+  std::printf("shared noise: %d fitted, %d refused; coverage E_c %.1f%%, mu %.1f%%; without the intercept term "
+              "%.1f%%, %.1f%%\n", with.fits, with.refused, 100.0 * with.covered[0] / std::max(1, with.fits),
+              100.0 * with.covered[1] / std::max(1, with.fits), 100.0 * without.covered[0] / std::max(1, without.fits),
+              100.0 * without.covered[1] / std::max(1, without.fits));
+  ASSERT_GE(with.fits, 280) << with.refused << " refused";
+  for (int j = 0; j < 2; ++j) {
+    const double rate = double(with.covered[j]) / with.fits;
+    EXPECT_GE(rate, 0.90) << "parameter " << j;
+    EXPECT_LE(rate, 0.995) << "parameter " << j;
+  }
+  // Treating the shared noise as independent: the intervals are far too narrow.
+  const double rate = double(without.covered[1]) / std::max(1, without.fits);
+  EXPECT_LT(rate, 0.85) << "the shared packing noise must matter for the test to mean anything";
+}
+
+TEST(ResponseSurface, RefusesAParameterNoTargetRespondsTo) {
+  const auto model = [](const std::vector<double>& p) {
+    auto y = truth_of({p[0], kMu});  // mu does nothing
+    return Prediction{y, {0.35 * y[0], 0.07 * y[1]}, {}};
+  };
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0, 1);
+  const auto noisy = [&](const std::vector<double>& p) {
+    Prediction y = model(p);
+    y.value[0] *= std::exp(0.35 * g(rng));
+    y.value[1] *= std::exp(0.07 * g(rng));
+    return y;
+  };
+  const CalibrationResult r = fit_response_surface(priors(), targets_at({6e8, 0.6}, 0.1), noisy);
+  EXPECT_TRUE(r.refused);
+  EXPECT_TRUE(r.ill_posed);
+  EXPECT_NE(r.reason.find("'mu'"), std::string::npos) << r.reason;
+}
+
+TEST(ResponseSurface, RefusesMoreParametersThanTargets) {
+  const auto model = [](const std::vector<double>& p) { return Prediction{{truth_of(p)[0]}, {0.0}, {}}; };
+  const auto t = targets_at({6e8, 0.6}, 0.1);
+  const CalibrationResult r = fit_response_surface(priors(), {t[0]}, model);
+  EXPECT_TRUE(r.refused);
+  EXPECT_NE(r.reason.find("2 parameters are free but only 1"), std::string::npos) << r.reason;
+}
+
+TEST(ResponseSurface, TargetsBeyondThePriorAreReportedAtTheBestPointInside) {
+  const auto model = [](const std::vector<double>& p) { return Prediction{truth_of(p), {0.0, 0.0}, {}}; };
+  const CalibrationResult r = fit_response_surface(priors(), targets_at({6e8, 1.3}, 0.1), model);
+  EXPECT_TRUE(r.refused);
+  EXPECT_FALSE(r.ill_posed);
+  EXPECT_NE(r.reason.find("outside the prior: mu = 1.3"), std::string::npos) << r.reason;
+  EXPECT_DOUBLE_EQ(r.value[1], 1.0);  // clipped to the prior's edge, where the model was checked
+}
+
+}  // namespace
+}  // namespace liq::loop
