@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -129,6 +128,10 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
       se2 += s * s;
     }
     if (exact) wgt.setOnes();
+    for (std::size_t k = 0; k < K && !exact; ++k)
+      if (!(Y[k].se[i] > 0))
+        throw std::runtime_error("target '" + targets[i].name + "' has no standard error at a design point while "
+                                 "others have one: a point without its ensemble's se cannot be weighed");
     se_mean(i) = std::sqrt(se2 / double(K));
     const Eigen::MatrixXd AtW = A.transpose() * wgt.asDiagonal();
     const Eigen::MatrixXd info = AtW * A;
@@ -192,7 +195,10 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
       zd(i) = z(i) + s(i) * gsl_ran_ugaussian(rng.get());
     }
     Eigen::VectorXd xd;
-    if (!solve(b0d, Bd, zd, s, xd)) {
+    // A draw whose slopes reverse the surface's orientation (the sign of det B, for as many
+    // targets as parameters) solves to the far side of the box: the slopes do not determine it.
+    const bool flipped = n == m && (Bd.determinant() > 0) != (B.determinant() > 0);
+    if (flipped || !solve(b0d, Bd, zd, s, xd)) {
       ++d.failed_draws;
       continue;
     }
@@ -210,7 +216,9 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
   std::vector<std::vector<double>> J(n, std::vector<double>(m)), J_sd(n, std::vector<double>(m));
   std::vector<double> s_rule(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double yi = std::exp(b0(i) + B.row(long(i)).dot(x_hat));
+    Eigen::VectorXd x_at(m);
+    for (std::size_t j = 0; j < m; ++j) x_at(j) = (p_hat[j] - c[j]) / w[j];
+    const double yi = std::exp(b0(i) + B.row(long(i)).dot(x_at));
     s_rule[i] = std::hypot(targets[i].sigma, yi * se_mean(i));
     for (std::size_t j = 0; j < m; ++j) {
       J[i][j] = yi * B(long(i), long(j)) / w[j];
@@ -220,14 +228,16 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
   const Identifiability rule = identifiability(J, s_rule, parameters, o.max_sd_in_widths, J_sd);
   for (std::size_t j = 0; j < m; ++j) {
     const auto& v = draws[j];
-    const double mean = v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
-    double ss = 0;
-    for (double x : v) ss += (x - mean) * (x - mean);
-    out.sd.push_back(v.size() > 1 ? std::sqrt(ss / double(v.size() - 1)) : std::numeric_limits<double>::infinity());
-    out.lo95.push_back(v.empty() ? parameters[j].lo : std::max(parameters[j].lo, quantile(v, 0.025)));
-    out.hi95.push_back(v.empty() ? parameters[j].hi : std::min(parameters[j].hi, quantile(v, 0.975)));
+    // The sd the ill-posed rule bounds: robust (interquartile range / 1.349), as a few draws
+    // near a singular surface would dominate a plain sd.
+    out.sd.push_back(v.size() > 3 ? (quantile(v, 0.75) - quantile(v, 0.25)) / 1.349
+                                  : std::numeric_limits<double>::infinity());
+    const double lo = v.empty() ? parameters[j].lo : quantile(v, 0.025);
+    const double hi = v.empty() ? parameters[j].hi : quantile(v, 0.975);
+    out.lo95.push_back(std::clamp(lo, parameters[j].lo, parameters[j].hi));
+    out.hi95.push_back(std::clamp(hi, parameters[j].lo, parameters[j].hi));
   }
-  out.quantile = 1.959964;  // percentile intervals; the figure the trust-region fit reports
+  out.quantile = 1.959964;  // unused: the intervals are the bootstrap's percentiles
   std::string wide;
   for (std::size_t j = 0; j < m; ++j)
     if (out.sd[j] > o.max_sd_in_widths * w[j])
@@ -235,18 +245,22 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
   if (!rule.ok) {
     out.refused = out.ill_posed = true;
     out.reason = "at the solution: " + rule.reason;
-  } else if (double(d.failed_draws) > 0.05 * double(o.draws)) {
+  } else if (double(d.failed_draws) > 0.025 * double(o.draws)) {
     out.refused = out.ill_posed = true;
-    out.reason = "the surface has no solution in " + std::to_string(d.failed_draws) + " of " + std::to_string(o.draws) +
-                 " bootstrap draws: its slopes are not determined";
+    out.reason = "the surface has no solution, or one beyond a reversal of its slopes, in " +
+                 std::to_string(d.failed_draws) + " of " + std::to_string(o.draws) +
+                 " bootstrap draws (the bound is 2.5%): its slopes are not determined";
   } else if (!wide.empty()) {
     out.refused = out.ill_posed = true;
-    out.reason = "determined only " + wide + " of its prior width (bootstrap standard deviation; the bound is " +
+    out.reason = "determined only " + wide + " of its prior width (bootstrap interquartile sd; the bound is " +
                  fmt(o.max_sd_in_widths) + ")";
   } else if (!outside.empty()) {
     out.refused = true;
     out.reason = "the surface meets the targets outside the prior: " + outside + "; the best point inside is reported";
   }
+  if (d.extrapolated && !out.refused)
+    out.reason = "the solution lies outside the design's box (the plane extrapolated): the check at the solution "
+                 "is what vouches for it";
   out.converged = !out.refused;
   if (detail) *detail = d;
   return out;

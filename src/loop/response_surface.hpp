@@ -15,13 +15,20 @@
 // points' mean se^2 in full. The targets are then solved for (weighted least squares in the
 // parameters when there are more targets than parameters), and the 95% intervals are the
 // percentiles of a parametric bootstrap that draws the coefficients and the targets (`draws`
-// draws; a draw whose surface cannot be solved counts against the fit). The ill-posed rule is the
+// draws; a draw whose surface cannot be solved, or whose slopes reverse its orientation, the
+// sign of det B, counts against the fit: above 2.5% of them it is refused; the sd the rule
+// bounds is the draws' interquartile range / 1.349, which a few near-singular draws cannot
+// dominate). The ill-posed rule is the
 // trust-region fit's (calibration.hpp), on the surface's slopes at the solution. The model is run
 // once more at the solution: its predictions there are the fit's check (a linear surface that
 // misses them by more than their uncertainty is reported, not hidden).
 //
 // Not modelled: the correlation between targets measured on the same packings (each target's
-// coefficients are drawn independently).
+// coefficients are drawn independently), and the packings' own structure: the DEM's points at
+// one E_c share packings and points at another do not; common_packings (the shipped setting)
+// is conservative there, and when the noise is independent its mu intervals are about twice as
+// wide as they need be (unit/response_surface_test). Resampling the packings jointly from
+// Prediction::samples would take each structure as it is.
 #include <cstdint>
 #include <vector>
 

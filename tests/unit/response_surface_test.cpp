@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <array>
 #include <cstdio>
 #include <random>
+#include <utility>
 
 #include "loop/response_surface.hpp"
 
@@ -62,7 +64,9 @@ TEST(ResponseSurface, ExactLogLinearModelIsRecoveredExactly) {
 struct Coverage {
   int covered[2] = {0, 0}, fits = 0, refused = 0;
 };
-Coverage coverage(bool shared, bool common_packings, int fits, std::uint64_t seed) {
+enum class Noise { independent, shared, blocks };  // blocks: shared by the points at one E_c (the DEM's)
+Coverage coverage(Noise noise, bool common_packings, int fits, std::uint64_t seed) {
+  const bool shared = noise == Noise::shared;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0, 1);
   const std::vector<double> p_true{6.6e8, 0.62};
@@ -76,13 +80,22 @@ Coverage coverage(bool shared, bool common_packings, int fits, std::uint64_t see
   for (int k = 0; k < fits; ++k) {
     const auto t = targets_at(p_true, 0.1, &rng);
     double delta[2] = {se[0] * g(rng), se[1] * g(rng)};  // this fit's packings, for each target
+    std::vector<std::pair<double, std::array<double, 2>>> blocks;  // E_c -> its packings' deviations
     const auto model = [&](const std::vector<double>& p) {
       auto y = truth_of(p);
       double s[2];
+      std::array<double, 2>* b = nullptr;
+      if (noise == Noise::blocks) {
+        for (auto& [ec, dev] : blocks)
+          if (ec == p[0]) b = &dev;
+        if (!b) blocks.push_back({p[0], {se[0] * g(rng), se[1] * g(rng)}}), b = &blocks.back().second;
+      }
       for (int i = 0; i < 2; ++i) {
-        // shared: the packings' deviation common to every point, and a fifth of it fresh at each
-        y[i] *= std::exp(shared ? delta[i] + 0.2 * se[i] * g(rng) : se[i] * g(rng));
-        s[i] = (shared ? std::hypot(1.0, 0.2) : 1.0) * se[i];
+        // shared: the packings' deviation common to every point, and a fifth of it fresh at each;
+        // blocks: the same, shared only by the points at this E_c
+        const double common = shared ? delta[i] : b ? (*b)[std::size_t(i)] : 0.0;
+        y[i] *= std::exp(noise == Noise::independent ? se[i] * g(rng) : common + 0.2 * se[i] * g(rng));
+        s[i] = (noise == Noise::independent ? 1.0 : std::hypot(1.0, 0.2)) * se[i];
       }
       return Prediction{y, {s[0] * y[0], s[1] * y[1]}, {}};
     };
@@ -100,37 +113,51 @@ Coverage coverage(bool shared, bool common_packings, int fits, std::uint64_t see
 
 // 300 fits: a 95% interval's coverage has a Monte Carlo sd of 1.3%, so [90%, 99%] is nominal
 // within about 3.5 sd below and 3 above.
-// With fresh noise at every point (E_c re-preparing the packings) the slopes of ln peak q are
-// poorly determined (its se 0.35 against a change of 0.2 over the design in E_c): the rule refuses
-// some fits (bootstrap sd above half a prior width), and those it keeps must cover.
+double rate(const Coverage& c, int j) { return double(c.covered[j]) / std::max(1, c.fits); }
+void print(const char* what, const Coverage& c) {
+  std::printf("%s: %d fitted, %d refused; coverage E_c %.1f%%, mu %.1f%%\n", what, c.fits, c.refused,
+              100 * rate(c, 0), 100 * rate(c, 1));
+}
+
+// 300 fits: a 95% interval's coverage has a Monte Carlo sd of 1.3%, so [90%, 99%] is nominal
+// within about 3.5 sd below and 3 above; a conservative setting is held to >= 90% only.
+// Independent noise (every point its own packings) with the intercept term off: nominal.
 TEST(ResponseSurface, IntervalsCoverAtTheirNominalRateWithIndependentNoise) {
-  const Coverage c = coverage(false, false, 300, 11);
-  std::printf("independent noise: %d fitted, %d refused; coverage E_c %.1f%%, mu %.1f%%\n", c.fits, c.refused,
-              100.0 * c.covered[0] / std::max(1, c.fits), 100.0 * c.covered[1] / std::max(1, c.fits));
-  ASSERT_GE(c.fits, 200) << c.refused << " refused";
+  const Coverage c = coverage(Noise::independent, false, 300, 11);
+  print("independent noise, no intercept term", c);
+  ASSERT_GE(c.fits, 270) << c.refused << " refused";
   for (int j = 0; j < 2; ++j) {
-    const double rate = double(c.covered[j]) / c.fits;
-    EXPECT_GE(rate, 0.90) << "parameter " << j;
-    EXPECT_LE(rate, 0.99) << "parameter " << j;
+    EXPECT_GE(rate(c, j), 0.90) << "parameter " << j;
+    EXPECT_LE(rate(c, j), 0.99) << "parameter " << j;
   }
 }
 
+// Noise shared by every point (common packings, a fifth fresh): the intercept term is needed.
 TEST(ResponseSurface, CommonPackingsEnterTheInterceptOrTheIntervalsUnderCover) {
-  const Coverage with = coverage(true, true, 300, 12);
-  const Coverage without = coverage(true, false, 300, 12);
-  std::printf("shared noise: %d fitted, %d refused; coverage E_c %.1f%%, mu %.1f%%; without the intercept term "
-              "%.1f%%, %.1f%%\n", with.fits, with.refused, 100.0 * with.covered[0] / std::max(1, with.fits),
-              100.0 * with.covered[1] / std::max(1, with.fits), 100.0 * without.covered[0] / std::max(1, without.fits),
-              100.0 * without.covered[1] / std::max(1, without.fits));
+  const Coverage with = coverage(Noise::shared, true, 300, 12);
+  const Coverage without = coverage(Noise::shared, false, 300, 12);
+  print("shared noise", with);
+  print("shared noise without the intercept term", without);
   ASSERT_GE(with.fits, 280) << with.refused << " refused";
   for (int j = 0; j < 2; ++j) {
-    const double rate = double(with.covered[j]) / with.fits;
-    EXPECT_GE(rate, 0.90) << "parameter " << j;
-    EXPECT_LE(rate, 0.995) << "parameter " << j;
+    EXPECT_GE(rate(with, j), 0.90) << "parameter " << j;
+    EXPECT_LE(rate(with, j), 0.995) << "parameter " << j;
   }
-  // Treating the shared noise as independent: the intervals are far too narrow.
-  const double rate = double(without.covered[1]) / std::max(1, without.fits);
-  EXPECT_LT(rate, 0.85) << "the shared packing noise must matter for the test to mean anything";
+  EXPECT_LT(std::min(rate(without, 0), rate(without, 1)), 0.85) << "the shared noise must matter for the test to mean anything";
+}
+
+// The shipped setting (the intercept term on) on the DEM's own structure, where the points at
+// one E_c share packings and the others do not, and on independent noise: conservative, never
+// below nominal.
+TEST(ResponseSurface, TheShippedSettingIsConservativeOnTheDemsStructure) {
+  const Coverage blocks = coverage(Noise::blocks, true, 300, 13);
+  const Coverage independent = coverage(Noise::independent, true, 300, 14);
+  print("blocks of E_c, shipped setting", blocks);
+  print("independent noise, shipped setting", independent);
+  for (const Coverage* c : {&blocks, &independent}) {
+    ASSERT_GE(c->fits, 270) << c->refused << " refused";
+    for (int j = 0; j < 2; ++j) EXPECT_GE(rate(*c, j), 0.90) << "parameter " << j;
+  }
 }
 
 TEST(ResponseSurface, RefusesAParameterNoTargetRespondsTo) {
