@@ -31,6 +31,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)  # threads within a replica (GCC's libgomp)
 
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/liq/version.hpp @ONLY)
 

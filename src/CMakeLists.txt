@@ -6,7 +6,7 @@ file(GLOB LIQ_DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cp
      ${CMAKE_CURRENT_SOURCE_DIR}/dem/models/*.cpp)
 add_library(liq_dem OBJECT ${LIQ_DEM_SOURCES})
 target_include_directories(liq_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(liq_dem PUBLIC Eigen3::Eigen)
+target_link_libraries(liq_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 file(GLOB LIQ_STATS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stats/*.cpp)
 add_library(liq_stats STATIC ${LIQ_STATS_SOURCES})

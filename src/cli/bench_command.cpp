@@ -19,6 +19,7 @@
 #include "dem/system.hpp"
 #include "io/packing_file.hpp"
 #include "lab/dense_packing.hpp"
+#include "stats/hash.hpp"
 
 namespace liq::cli {
 namespace {
@@ -31,6 +32,7 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   double skin = 2.5e-4;
   std::string law = "baseline";
+  int threads = 1;
 };
 
 // beta for a restitution coefficient e (full dashpot): e = exp(-pi*beta/sqrt(1-beta^2)).
@@ -87,6 +89,7 @@ int run_bench(const BenchOptions& o) {
   }
   sys.set_skin(o.skin);
   sys.set_timestep({5e-8, 0.2});
+  sys.set_threads(o.threads);
   sys.prepare();
   for (int k = 0; k < 10; ++k) sys.step();  // warm-up, outside the timing
   sys.reset_ledger();
@@ -106,6 +109,15 @@ int run_bench(const BenchOptions& o) {
   std::printf("steps: %ld  wall_s: %.3f  rebuilds: %ld  energy_balance_error_J: %.3g\n", o.steps,
               secs, sys.rebuilds() - rebuilds0, sys.ledger().balance_error());
   std::printf("particle_steps_per_s: %.4g\n", double(n) * double(o.steps) / secs);
+  // The state's bits, to compare runs at different thread counts (they must agree).
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& st : sys.particles().s) {
+    h = stats::hash64(st.x.a, sizeof st.x.a, h);
+    h = stats::hash64(st.v.a, sizeof st.v.a, h);
+    h = stats::hash64(st.w.a, sizeof st.w.a, h);
+  }
+  std::printf("threads: %d  state_digest: %016llx\n", o.threads,
+              static_cast<unsigned long long>(stats::finalise(h)));
   return 0;
 }
 
@@ -122,6 +134,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--write-packing", o->write_packing, "write the packing used, for the peers");
   cmd->add_option("--seed", o->seed, "seed of the generated packing");
   cmd->add_option("--skin", o->skin, "Verlet skin, m")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o->threads,
+                  "threads for the pair loop and the integrator (the same bits for any number)")
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--law", o->law,
                   "contact model: baseline (PFC linear), rolling (+ rrlinear), hertz_mindlin, "
                   "rate_friction, or lubrication (baseline + the squeeze film)")

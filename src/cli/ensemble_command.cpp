@@ -26,6 +26,7 @@ struct EnsembleOptions {
   double checkpoint_every = 0;
   double wall_time = 0;  // s; 0 = none
   double watchdog = 1800;  // s
+  int threads = 1;
 };
 
 // What a study would run, before anyone spends a cluster allocation on it.
@@ -57,7 +58,7 @@ int run(const EnsembleOptions& o, int rank, int size) {
     return 0;
   }
   const ensemble::StudyRun r = ensemble::run_study(
-      plan, {o.output, "", o.resume, {o.quiet, o.checkpoint_every, o.retry_failed, o.watchdog}}, MPI_COMM_WORLD);
+      plan, {o.output, "", o.resume, {o.quiet, o.checkpoint_every, o.retry_failed, o.watchdog, o.threads}}, MPI_COMM_WORLD);
   using Ended = ensemble::StudyRun::Ended;
   if (rank != 0) return r.ended == Ended::finished ? 0 : r.ended == Ended::refused ? 2 : r.ended == Ended::stopped ? 6 : 4;
   switch (r.ended) {
@@ -120,6 +121,10 @@ void add_ensemble_command(CLI::App& app) {
                                         CLI::AsNumberWithUnit::CASE_SENSITIVE))
       ->check(CLI::NonNegativeNumber)
       ->default_str("30m");
+  cmd->add_option("--threads", o->threads,
+                  "threads within each replica (liq run --threads): ranks x threads cores; the "
+                  "results are the same bits for any number")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--retry-failed", o->retry_failed, "with --resume: run the stored replicas that failed again");
   cmd->callback([o] {
     int provided = 0;

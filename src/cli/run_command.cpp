@@ -37,6 +37,7 @@ struct RunOptions {
   bool resume = false;
   std::string seal_id;    // seal the output as a store's file of this replica id
   int heartbeat_fd = -1;  // write a byte here every second in which the replica progressed
+  int threads = 1;
 };
 
 // Signs of life for a watching parent (liq ensemble's watchdog): a byte on `fd` every second
@@ -203,7 +204,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seal-id", o->seal_id, "seal the output as a study store's file of this replica id (liq ensemble)");
   cmd->add_option("--heartbeat-fd", o->heartbeat_fd,
                   "write a byte to this descriptor every second the replica progresses (liq ensemble's watchdog)");
+  cmd->add_option("--threads", o->threads,
+                  "threads for the pair loop and the integrator (the same bits for any number; "
+                  "worth it from a few thousand spheres)")
+      ->check(CLI::Range(1, 256));
   cmd->callback([o] {
+    dem::System::set_default_threads(o->threads);
     const int rc = run(*o);
     if (rc) throw CLI::RuntimeError(rc);
   });

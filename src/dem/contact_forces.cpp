@@ -1,6 +1,10 @@
 #include "dem/contact_forces.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include <omp.h>
 
 #include "dem/models/erased.hpp"
 #include "dem/models/lane_laws.hpp"
@@ -130,15 +134,55 @@ bool lane_path_covers(const ContactModel& m) {
 }
 
 void compute_pair_forces(const ContactModel& m, const KernelContext& ctx, PairList& pl,
-                         Particles& p, ForceSums& sums) {
+                         Particles& p, ForceSums& sums, ThreadPartition* threads) {
+  // Per chunk of contacts its own sums, added in chunk order: the same bits for any split.
+  const std::size_t chunk = chunk_size(pl.count, kOneChunkContacts);
+  const std::size_t chunks = (pl.count + chunk - 1) / chunk;
+  thread_local std::vector<ForceSums> calling_threads_part;
+  std::vector<ForceSums>& part = calling_threads_part;  // the workers reach it through this
+  part.assign(chunks, ForceSums{});
+  auto range = [&](std::size_t c) {
+    return std::pair{c * chunk, std::min(pl.count, (c + 1) * chunk)};
+  };
+  const bool dashpots = m.has_dashpots();
+  auto run = [&](auto&& kernel) {  // kernel(k_begin, k_end, sums, seam)
+    if (!threads || threads->threads() == 1 || chunks < 2) {
+      for (std::size_t c = 0; c < chunks; ++c) kernel(range(c).first, range(c).second, part[c], Seam{});
+    } else {
+      const Seam seam = threads->seam();
+      const int T = threads->threads();
+      const long seam_n = long(threads->seam_particles());
+#pragma omp parallel num_threads(T)
+      {
+        // Each run of chunks by one thread, whichever (fewer threads than runs is still exact).
+        for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads())
+          for (std::size_t c = threads->first_chunk(t); c < threads->first_chunk(t + 1); ++c)
+            kernel(range(c).first, range(c).second, part[c], seam);
+#pragma omp barrier
+#pragma omp for schedule(static)
+        for (long s = 0; s < seam_n; s += 64)
+          threads->gather(std::size_t(s), std::size_t(std::min(s + 64, seam_n)), p, ctx.td, dashpots);
+      }
+    }
+  };
   // In lanes for every combination of the lane lists; any other law, one contact at a time
   // through its slot interface.
   with_dashpots(m, [&](auto nd, auto sd) {
     if (!visit_lane_laws(m, [&](const auto& laws) {
-          pair_kernel<Pack, nd(), sd()>(laws, ctx, pl, p, sums);
+          run([&](std::size_t k0, std::size_t k1, ForceSums& ps, const Seam& seam) {
+            pair_kernel<Pack, nd(), sd()>(laws, ctx, pl, p, ps, k0, k1, seam);
+          });
         }))
-      pair_kernel<double, nd(), sd()>(any_laws(m), ctx, pl, p, sums);
+      run([&, laws = any_laws(m)](std::size_t k0, std::size_t k1, ForceSums& ps, const Seam& seam) {
+        pair_kernel<double, nd(), sd()>(laws, ctx, pl, p, ps, k0, k1, seam);
+      });
   });
+  for (const ForceSums& ps : part) {
+    sums.slip += ps.slip;
+    sums.rolling_slip += ps.rolling_slip;
+    sums.virial += ps.virial;
+    sums.dashpot_virial += ps.dashpot_virial;
+  }
 }
 
 void compute_wall_forces(const ContactModel& m, const KernelContext& ctx,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dem/lanes.hpp"
+#include "dem/thread_partition.hpp"
 
 namespace liq::dem {
 namespace {
@@ -26,14 +27,18 @@ inline Pack local_damping(const Pack& f, const Pack& v, double alpha) {
 }
 }  // namespace
 
-void integrate(Particles& p, const IntegratorInput& in, std::vector<Rec4>& disp,
-               IntegratorSums& out) {
+namespace {
+struct ChunkSums {
+  double ke = 0, local = 0, dash = 0, max2 = 0, unbalanced = 0;
+};
+
+void integrate_range(Particles& p, const IntegratorInput& in, std::vector<Rec4>& disp,
+                     std::size_t begin, std::size_t end, ChunkSums& out) {
   const double dt = in.dt;
-  const std::size_t n = p.size();
   const Pack ratio{in.ratio.x(), in.ratio.y(), in.ratio.z(), 1.0};  // radius keeps its value
   const Pack zero{0, 0, 0, 0};
   double ke = 0, local = 0, dash = 0, max2 = 0, unbalanced = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     ParticleState& st = p.s[i];
     const Pack f = load(st.f), t = load(st.t), v = load(st.v), w = load(st.w);
     Pack fl = zero, tl = zero;
@@ -69,6 +74,35 @@ void integrate(Particles& p, const IntegratorInput& in, std::vector<Rec4>& disp,
     const Pack di = load(disp[i]) + dx;
     store(disp[i], di);
     max2 = std::max(max2, dot3(di, di));
+  }
+  out = {ke, local, dash, max2, unbalanced};
+}
+}  // namespace
+
+void integrate(Particles& p, const IntegratorInput& in, std::vector<Rec4>& disp,
+               IntegratorSums& out) {
+  const std::size_t n = p.size();
+  const std::size_t chunk = chunk_size(n, kOneChunkParticles);
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  thread_local std::vector<ChunkSums> calling_threads_part;
+  std::vector<ChunkSums>& part = calling_threads_part;  // the workers reach it through this
+  part.assign(chunks, ChunkSums{});
+  auto run_chunk = [&](std::size_t c) {
+    integrate_range(p, in, disp, c * chunk, std::min(n, (c + 1) * chunk), part[c]);
+  };
+  if (in.threads > 1 && chunks > 1) {
+#pragma omp parallel for schedule(static) num_threads(in.threads)
+    for (long c = 0; c < long(chunks); ++c) run_chunk(std::size_t(c));
+  } else {
+    for (std::size_t c = 0; c < chunks; ++c) run_chunk(c);
+  }
+  double ke = 0, local = 0, dash = 0, max2 = 0, unbalanced = 0;
+  for (const ChunkSums& c : part) {  // in chunk order
+    ke += c.ke;
+    local += c.local;
+    dash += c.dash;
+    max2 = std::max(max2, c.max2);
+    unbalanced += c.unbalanced;
   }
   out.kinetic = ke;
   out.local_absorbed = local;

@@ -29,6 +29,7 @@ struct IntegratorInput {
   Rec4* td = nullptr;     // dashpot torques (null without a shear dashpot); zeroed once read
   Rec4* vbar = nullptr;  // out: whole-step velocities, when effects need them (else null)
   Rec4* wbar = nullptr;
+  int threads = 1;  // the sums are taken per chunk (chunk_size) in any case: the same bits
 };
 
 // Consumes the forces: force, torque and dashpot records are zero afterwards, which saves the

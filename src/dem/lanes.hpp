@@ -161,5 +161,17 @@ LIQ_INLINE void add_record(Rec4& r, const V3<double>& v) {  // x, y, z only
   r.a[1] += v.y;
   r.a[2] += v.z;
 }
+LIQ_INLINE Pack record_pack(const Rec4& r) {
+  Pack x;
+  std::memcpy(&x, r.a, 32);
+  return x;
+}
+LIQ_INLINE void set_record(Rec4& r, const Pack& v) { std::memcpy(r.a, &v, 32); }
+LIQ_INLINE void set_record(Rec4& r, const V3<double>& v) {  // fourth value 0
+  r.a[0] = v.x;
+  r.a[1] = v.y;
+  r.a[2] = v.z;
+  r.a[3] = 0;
+}
 
 }  // namespace liq::dem

@@ -16,6 +16,7 @@
 #include "dem/lanes.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
+#include "dem/thread_partition.hpp"
 #include "dem/types.hpp"
 
 namespace liq::dem {
@@ -210,34 +211,63 @@ inline PackMask valid_lanes<Pack>(std::size_t k, std::size_t count) {
   return Pack{0, 1, 2, 3} < splat<Pack>(left);
 }
 
+// One particle's share of a contact: force f, torque t, dashpot force fd and torque td, added
+// into its records, or into its slot when it is a seam particle of a threaded loop
+// (thread_partition.hpp). `side` is 2k for the owner of contact k, 2k + 1 for the partner.
+template <bool kDash, bool kShearDash, class V>
+LIQ_INLINE void add_share(ParticleState& s, Rec4* td, const Seam& seam, std::size_t side,
+                          const V& f, const V& t, const V& fd, const V& tdv) {
+  if (seam.slot) {
+    const std::int32_t q = seam.slot[side];
+    if (q < -1) return;  // a padding lane
+    if (q >= 0) {
+      ContactShare& c = seam.shares[q];
+      set_record(c.f, f);
+      set_record(c.t, t);
+      if constexpr (kDash) set_record(c.fd, fd);
+      if constexpr (kShearDash) set_record(c.td, tdv);
+      return;
+    }
+  }
+  add_record(s.f, f);
+  add_record(s.t, t);
+  if constexpr (kDash) add_record(s.fd, fd);
+  if constexpr (kShearDash) add_record(*td, tdv);
+}
+
+// Zeroes the seam slots of contacts [k, k + w), which add nothing this step.
+LIQ_INLINE void clear_shares(const Seam& all, std::size_t k, std::size_t w) {
+  const Seam seam = all.in_block(k / kPackWidth);
+  if (!seam.slot) return;
+  for (std::size_t side = 2 * k; side < 2 * (k + w); ++side)
+    if (const std::int32_t q = seam.slot[side]; q >= 0) seam.shares[q] = ContactShare{};
+}
+
 // Adds the contact's force F (on j; -F on i), torques -r_i*q - M on i and M - r_j*q on j
 // (q = n x tangential force, M the rolling moment on j), and the dashpot force D and torque
-// arm qd into the particle records.
+// arm qd into the particle records (or the seam's slots). k is the contact's index.
 template <bool kDash, bool kShearDash, bool kMoment>
-LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const std::uint32_t* I,
-                             const std::uint32_t* J, const V3<double>& F, const V3<double>& q,
-                             const V3<double>& M, const V3<double>& D, const V3<double>& qd) {
+LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const Seam& all,
+                             std::size_t k, const std::uint32_t* I, const std::uint32_t* J,
+                             const V3<double>& F, const V3<double>& q, const V3<double>& M,
+                             const V3<double>& D, const V3<double>& qd) {
+  const Seam seam = all.in_block(k / kPackWidth);
   const double ri = p.radius(I[0]), rj = p.radius(J[0]);
-  ParticleState& si = p.s[I[0]];
-  ParticleState& sj = p.s[J[0]];
-  add_record(si.f, -F);
-  add_record(sj.f, F);
-  add_record(si.t, kMoment ? -(ri * q) - M : -(ri * q));
-  add_record(sj.t, kMoment ? M - rj * q : -(rj * q));
-  if constexpr (kDash) {
-    add_record(si.fd, -D);
-    add_record(sj.fd, D);
-  }
-  if constexpr (kShearDash) {
-    add_record(ctx.td[I[0]], -(ri * qd));
-    add_record(ctx.td[J[0]], -(rj * qd));
-  }
+  const V3<double> ti = kMoment ? -(ri * q) - M : -(ri * q);
+  const V3<double> tj = kMoment ? M - rj * q : -(rj * q);
+  Rec4* tdi = kShearDash ? &ctx.td[I[0]] : nullptr;
+  Rec4* tdj = kShearDash ? &ctx.td[J[0]] : nullptr;
+  add_share<kDash, kShearDash>(p.s[I[0]], tdi, seam, 2 * k, -F, ti, -D, -(ri * qd));
+  add_share<kDash, kShearDash>(p.s[J[0]], tdj, seam, 2 * k + 1, F, tj, D, -(rj * qd));
 }
 template <bool kDash, bool kShearDash, bool kMoment>
-LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const std::uint32_t* I,
-                             const std::uint32_t* J, const V3<Pack>& F, const V3<Pack>& q,
-                             const V3<Pack>& M, const V3<Pack>& D, const V3<Pack>& qd) {
+LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const Seam& all,
+                             std::size_t k0, const std::uint32_t* I, const std::uint32_t* J,
+                             const V3<Pack>& F, const V3<Pack>& q, const V3<Pack>& M,
+                             const V3<Pack>& D, const V3<Pack>& qd) {
+  const Seam seam = all.in_block(k0 / kPackWidth);
   Pack f4[4], q4[4], m4[4], d4[4], qd4[4];
+  const Pack zero{0, 0, 0, 0};
   lanes_to_records(F, f4);
   lanes_to_records(q, q4);
   if constexpr (kMoment) lanes_to_records(M, m4);
@@ -248,23 +278,20 @@ LIQ_INLINE void scatter_pair(Particles& p, const KernelContext& ctx, const std::
     ParticleState& si = p.s[i];
     ParticleState& sj = p.s[j];
     const Pack ri = splat<Pack>(si.x.a[3]), rj = splat<Pack>(sj.x.a[3]);
-    add_record(si.f, -f4[k]);
-    add_record(sj.f, f4[k]);
+    Pack ti, tj;
     if constexpr (kMoment) {
-      add_record(si.t, -(ri * q4[k]) - m4[k]);
-      add_record(sj.t, m4[k] - rj * q4[k]);
+      ti = -(ri * q4[k]) - m4[k];
+      tj = m4[k] - rj * q4[k];
     } else {
-      add_record(si.t, -(ri * q4[k]));
-      add_record(sj.t, -(rj * q4[k]));
+      ti = -(ri * q4[k]);
+      tj = -(rj * q4[k]);
     }
-    if constexpr (kDash) {
-      add_record(si.fd, -d4[k]);
-      add_record(sj.fd, d4[k]);
-    }
-    if constexpr (kShearDash) {
-      add_record(ctx.td[i], -(ri * qd4[k]));
-      add_record(ctx.td[j], -(rj * qd4[k]));
-    }
+    const Pack di = kDash ? -d4[k] : zero, dj = kDash ? d4[k] : zero;
+    const Pack tdi = kShearDash ? -(ri * qd4[k]) : zero, tdj = kShearDash ? -(rj * qd4[k]) : zero;
+    Rec4* tdri = kShearDash ? &ctx.td[i] : nullptr;
+    Rec4* tdrj = kShearDash ? &ctx.td[j] : nullptr;
+    add_share<kDash, kShearDash>(si, tdri, seam, 2 * (k0 + std::size_t(k)), -f4[k], ti, di, tdi);
+    add_share<kDash, kShearDash>(sj, tdrj, seam, 2 * (k0 + std::size_t(k)) + 1, f4[k], tj, dj, tdj);
   }
 }
 
@@ -279,9 +306,10 @@ LIQ_INLINE Pack image_lanes<Pack>(const std::int8_t* img) {
   return Pack{double(img[0]), double(img[1]), double(img[2]), double(img[3])};
 }
 
+// Contacts [k_begin, k_end) (whole blocks), their slip work and virial added into `sums`.
 template <class T, bool kNormalDash, bool kShearDash, class Lw>
 void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particles& p,
-                 ForceSums& sums) {
+                 ForceSums& sums, std::size_t k_begin, std::size_t k_end, const Seam& seam) {
   constexpr std::size_t W = std::is_same_v<T, double> ? 1 : kPackWidth;
   const T zero = splat<T>(0);
   constexpr int kH = Lw::static_history();
@@ -296,7 +324,7 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
   T vir[9] = {zero, zero, zero, zero, zero, zero, zero, zero, zero};
   V3<T> dvir = zero3<T>();
 
-  for (std::size_t k = 0; k < pl.count; k += W) {
+  for (std::size_t k = k_begin; k < k_end; k += W) {
     ContactBlock& B = pl.blocks[k / kPackWidth];
     const ContactExtra& E = pl.extra[k / kPackWidth];
     const std::size_t q = k % kPackWidth;  // lane of a single contact (0 for a pack)
@@ -318,6 +346,7 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
     const T rs = ri + rj;
     const auto touch = (r2 < rs * rs) & valid_lanes<T>(k, pl.count);
     if (!any_lane(touch)) {
+      clear_shares(seam, k, W);  // the gather adds these slots: they must hold this step's zero
       // Contact(s) just ended, or never began: the springs forget.
       for (std::size_t w = q; w < q + W; ++w) {
         if (B.overlap[w] <= 0) continue;
@@ -366,7 +395,7 @@ void pair_kernel(const Lw& laws, const KernelContext& ctx, PairList& pl, Particl
     if (ctx.virial && (kNormalDash || kShearDash))
       dvir = dvir + V3<T>{o.dash.x * l.x, o.dash.y * l.y, o.dash.z * l.z};
     scatter_pair<kNormalDash || kShearDash, kShearDash, Lw::Rolling::kActive>(
-        p, ctx, I, J, o.force, qt, o.moment, o.dash, qd);
+        p, ctx, seam, k, I, J, o.force, qt, o.moment, o.dash, qd);
     if (ctx.virial) {
       const T F[3] = {o.force.x, o.force.y, o.force.z};
       const T Bv[3] = {l.x, l.y, l.z};

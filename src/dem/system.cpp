@@ -111,6 +111,17 @@ void System::set_radius(std::size_t i, double radius) {
   dirty_ = true;
 }
 
+void System::set_default_threads(int threads) {
+  if (threads < 1) throw Error("threads must be >= 1, got " + std::to_string(threads));
+  default_threads_ = threads;
+}
+
+void System::set_threads(int threads) {
+  if (threads < 1) throw Error("threads must be >= 1, got " + std::to_string(threads));
+  threads_ = threads;
+  partition_stale_ = true;
+}
+
 bool System::needs_rebuild() const {
   if (dirty_) return true;
   const double max_disp = std::sqrt(max_disp2_);
@@ -180,6 +191,7 @@ void System::rebuild() {
   vbar_.resize(effects_.empty() ? 0 : n);
   wbar_.resize(effects_.empty() ? 0 : n);
   ++rebuilds_;
+  partition_stale_ = true;
   dirty_ = false;
 }
 
@@ -208,7 +220,12 @@ void System::compute_forces() {
   ctx.td = td_.empty() ? nullptr : td_.data();
   sums_ = ForceSums{};
   sums_.has_virial = ctx.virial;
-  compute_pair_forces(particle_model_, ctx, pairs_, particles_, sums_);
+  if (threads_ > 1 && partition_stale_) {
+    partition_.build(pairs_, particles_.size(), threads_);
+    partition_stale_ = false;
+  }
+  compute_pair_forces(particle_model_, ctx, pairs_, particles_, sums_,
+                      threads_ > 1 ? &partition_ : nullptr);
   compute_wall_forces(wall_model_, ctx, walls_, wall_contacts_, particles_, sums_);
 
   const EffectContext ectx{time_, clock_, dt_, cell(), has_near_pairs_ ? &near_pairs_ : nullptr};
@@ -236,6 +253,7 @@ void System::advance() {
   in.td = td_.empty() ? nullptr : td_.data();
   in.vbar = vbar_.empty() ? nullptr : vbar_.data();
   in.wbar = wbar_.empty() ? nullptr : wbar_.data();
+  in.threads = threads_;
   IntegratorSums out;
   integrate(particles_, in, disp_, out);
   forces_consumed_ = true;

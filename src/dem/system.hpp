@@ -19,6 +19,7 @@
 #include "dem/periodic_cell.hpp"
 #include "dem/physical_clock.hpp"
 #include "dem/state_archive.hpp"
+#include "dem/thread_partition.hpp"
 #include "dem/walls.hpp"
 
 namespace liq::dem {
@@ -43,6 +44,13 @@ class System {
   void set_local_damping(double alpha);  // [0, 1)
   void set_contact_models(ContactModel particle_model, ContactModel wall_model);
   void set_resort_interval(long steps);  // 0 = never re-sort
+  // Threads for the pair loop and the integrator (1 = none); the results are the same bits for
+  // any number (thread_partition.hpp).
+  void set_threads(int threads);
+  int threads() const { return threads_; }
+  // The thread count new systems start with (liq run --threads): a process's resource, not
+  // part of any replica's physics, so not in its config.
+  static void set_default_threads(int threads);
   // Accumulate the contact virial at every force evaluation (for stress read-outs and
   // servos); without it the virial is accumulated only while a periodic cell deforms.
   void track_virial(bool on) { track_virial_ = on; }
@@ -124,6 +132,10 @@ class System {
   long resort_interval_ = 1000;
   bool track_virial_ = false;
   bool track_contact_forces_ = false;
+  static inline int default_threads_ = 1;
+  int threads_ = default_threads_;
+  ThreadPartition partition_;
+  bool partition_stale_ = true;  // the pair list changed since the partition was built
 
   // state
   double time_ = 0, dt_ = 0, dt_crit_ = 0;

@@ -72,6 +72,7 @@ void System::checkpoint(StateArchive& a) {
   for (auto& w : walls_) checkpoint_wall(a, w);
 
   checkpoint_list(a, "pairs", pairs_);
+  partition_stale_ = true;  // restored lists need their own partition
   a.value("has_near_pairs", has_near_pairs_);
   checkpoint_list(a, "near_pairs", near_pairs_);
   long lists = long(wall_contacts_.size());

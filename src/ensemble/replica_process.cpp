@@ -57,6 +57,7 @@ ProcessOutcome run_replica_process(const std::string& base, const std::vector<st
   for (const auto& o : overrides) args.insert(args.end(), {"--set", o});
   args.insert(args.end(), {"-o", file, "--seal-id", id, "--checkpoint-every", num(settings.checkpoint_every),
                            "--resume", "--heartbeat-fd", "3"});
+  if (settings.threads > 1) args.insert(args.end(), {"--threads", std::to_string(settings.threads)});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

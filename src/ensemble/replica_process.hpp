@@ -19,6 +19,7 @@ namespace liq::ensemble {
 struct ProcessSettings {
   double checkpoint_every = 0;    // cycles
   double watchdog_seconds = 0;    // 0 = no watchdog
+  int threads = 1;                // liq run --threads
 };
 
 struct ProcessOutcome {

@@ -38,7 +38,7 @@ enum Ended : long { kNotStored = 0, kStored = 1, kInterrupted = 2 };
 Ended execute(const StudyPlan& plan, const ReplicaStore& store, const ReplicaTask& t, const EnsembleSettings& s) {
   if (lab::stop_requested()) return kInterrupted;  // handed out just before the stop was seen
   const ProcessOutcome o =
-      run_replica_process(plan.study.base, t.overrides, store, t.id, {s.checkpoint_every, s.watchdog_seconds});
+      run_replica_process(plan.study.base, t.overrides, store, t.id, {s.checkpoint_every, s.watchdog_seconds, s.threads});
   if (!s.quiet && o.kind != ProcessOutcome::interrupted)
     std::fprintf(stderr, "ensemble: replica %s %s after %.1f s%s%s\n", t.id.c_str(),
                  o.kind == ProcessOutcome::stored ? "stored" : "failed", o.seconds, o.detail.empty() ? "" : ": ",

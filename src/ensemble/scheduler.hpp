@@ -33,6 +33,7 @@ struct EnsembleSettings {
   double checkpoint_every = 0;
   bool retry_failed = false;  // stored replicas with status failed run again
   double watchdog_seconds = 0;  // a replica with no sign of progress this long fails as hung; 0: never
+  int threads = 1;  // threads within each replica (ranks x threads cores in use)
 };
 
 // Collective over comm; the report is meaningful on rank 0. On a stop request (SIGTERM,
