@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include <omp.h>
 
+#include "dem/error.hpp"
 #include "dem/models/erased.hpp"
 #include "dem/models/lane_laws.hpp"
 
@@ -149,6 +151,10 @@ void compute_pair_forces(const ContactModel& m, const KernelContext& ctx, PairLi
     if (!threads || threads->threads() == 1 || chunks < 2) {
       for (std::size_t c = 0; c < chunks; ++c) kernel(range(c).first, range(c).second, part[c], Seam{});
     } else {
+      // A list changed without a new partition would race: every writer of the list must mark it.
+      if (threads->contacts() != pl.count)
+        throw Error("thread partition built for " + std::to_string(threads->contacts()) +
+                    " contacts, list has " + std::to_string(pl.count));
       const Seam seam = threads->seam();
       const int T = threads->threads();
       const long seam_n = long(threads->seam_particles());

@@ -9,6 +9,7 @@ void ThreadPartition::build(const PairList& pl, std::size_t particles, int threa
   threads_ = std::max(1, threads);
   const std::size_t chunk = chunk_size(pl.count, kOneChunkContacts);
   chunks_ = (pl.count + chunk - 1) / chunk;
+  contacts_ = pl.count;
   chunk_begin_.assign(std::size_t(threads_) + 1, 0);
   for (int t = 0; t <= threads_; ++t)
     chunk_begin_[std::size_t(t)] = chunks_ * std::size_t(t) / std::size_t(threads_);
@@ -37,7 +38,7 @@ void ThreadPartition::build(const PairList& pl, std::size_t particles, int threa
     }
   }
   // Seam particles and their slot counts, then slots in contact order per particle.
-  std::vector<std::uint32_t> first(particles, 0), next(particles, 0);
+  std::vector<std::uint32_t> next(particles, 0);
   std::vector<std::uint32_t> count(particles, 0);
   for (std::size_t k = 0; k < pl.count; ++k) {
     if (lo[pl.i(k)] != hi[pl.i(k)]) ++count[pl.i(k)];
@@ -47,7 +48,7 @@ void ThreadPartition::build(const PairList& pl, std::size_t particles, int threa
   for (std::uint32_t i = 0; i < particles; ++i) {
     if (lo[i] == hi[i]) continue;
     seam_.push_back(i);
-    first[i] = next[i] = total;
+    next[i] = total;
     total += count[i];
     seam_start_.push_back(total);
   }

@@ -9,7 +9,11 @@
 //  - a particle touched by two threads' runs (the seam; a thin layer once particles are sorted
 //    in space) gets each contribution written to a slot of its own instead, its slots in
 //    contact order, and a gather after the loop adds them in that order.
-// So every record is the same sum in the same order whatever the thread count.
+// So every record is the same sum in the same order whatever the thread count. Two things this
+// rests on: the records start at +0 each step, so a sum can never be -0 and the zeros that one
+// path adds and the other does not (cleared slots, padding lanes, the spare fourth value) change
+// no bit; and the build's -ffp-contract=off, without which the compiler could fuse a
+// multiply-add on the direct path and not on the slot path.
 #include <cstdint>
 #include <vector>
 
@@ -21,7 +25,8 @@ namespace liq::dem {
 
 // The chunk of a loop over `n` items: below `one_chunk` items the whole loop is one chunk, so its
 // sums are taken in the order of the serial loop of earlier versions and small replicas (too
-// small to gain from threads: up to ~4000 spheres) keep their bits; above, chunks of 1024 (a
+// small to gain from threads: below 16,384 pairs in the list, ~3,900 spheres at the 4.2 pairs
+// per sphere of liq bench's dense packing, and 4,096 particles) keep their bits; above, chunks of 1024 (a
 // multiple of kPackWidth) balance the threads. The integrator's chunks follow the particles as
 // the pair loop's runs roughly do, so each thread finds its particles in its own cache.
 inline constexpr std::size_t kOneChunkContacts = 16384, kOneChunkParticles = 4096;
@@ -52,6 +57,7 @@ class ThreadPartition {
   void build(const PairList& pl, std::size_t particles, int threads);
   int threads() const { return threads_; }
   std::size_t chunks() const { return chunks_; }
+  std::size_t contacts() const { return contacts_; }  // the list's length at the build
   // Chunks [first_chunk(t), first_chunk(t + 1)) are thread t's.
   std::size_t first_chunk(int t) const { return chunk_begin_[std::size_t(t)]; }
   Seam seam() { return {slot_.data(), shares_.data(), block_.data()}; }
@@ -61,7 +67,7 @@ class ThreadPartition {
 
  private:
   int threads_ = 1;
-  std::size_t chunks_ = 0;
+  std::size_t chunks_ = 0, contacts_ = 0;
   std::vector<std::size_t> chunk_begin_;
   std::vector<std::int32_t> slot_;
   std::vector<std::uint8_t> block_;

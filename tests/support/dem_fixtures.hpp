@@ -34,6 +34,30 @@ inline double sphere_mass(double r, double rho) {
   return rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
 }
 
+// FNV-1a over bytes: the bits of a state, to compare runs.
+struct Hash {
+  unsigned long long h = 1469598103934665603ull;
+  void add(const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+};
+
+// Every particle's position, velocity, spin and id, and the ledger, into h.
+inline void add_state(Hash& h, const dem::System& s) {
+  const auto& p = s.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    h.add(p.s[i].x.a, 32);
+    h.add(p.s[i].v.a, 32);
+    h.add(p.s[i].w.a, 32);
+    h.add(&p.id[i], sizeof p.id[i]);
+  }
+  const auto l = s.ledger();
+  for (double x : {l.kinetic, l.strain, l.slip, l.rolling_slip, l.damping_dashpot, l.damping_local,
+                   l.boundary_work, s.mean_unbalanced_force()})
+    h.add(&x, sizeof x);
+}
+
 inline double total_contacts(const dem::System& s) {
   double c = 0;
   for (std::size_t k = 0; k < s.pairs().count; ++k) c += s.pairs().touching(k);

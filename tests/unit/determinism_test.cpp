@@ -17,28 +17,9 @@ namespace liq::test {
 namespace {
 using dem::Vec3;
 
-// FNV-1a over the bytes of every particle record and the ledger.
-struct Hash {
-  unsigned long long h = 1469598103934665603ull;
-  void add(const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  }
-};
-
 unsigned long long state_hash(const dem::System& s) {
   Hash h;
-  const auto& p = s.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    h.add(p.s[i].x.a, 32);
-    h.add(p.s[i].v.a, 32);
-    h.add(p.s[i].w.a, 32);
-    h.add(&p.id[i], sizeof p.id[i]);
-  }
-  const auto l = s.ledger();
-  for (double x : {l.kinetic, l.strain, l.slip, l.damping_dashpot, l.damping_local,
-                   l.boundary_work})
-    h.add(&x, sizeof x);
+  add_state(h, s);
   return h.h;
 }
 

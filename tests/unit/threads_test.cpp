@@ -8,20 +8,14 @@
 
 #include <random>
 
+#include <omp.h>
+
 #include "dem/thread_partition.hpp"
 #include "support/dem_fixtures.hpp"
 
 namespace liq::test {
 namespace {
 using dem::Vec3;
-
-struct Hash {
-  unsigned long long h = 1469598103934665603ull;
-  void add(const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  }
-};
 
 constexpr int kSide = 18;
 constexpr double kR = 1e-3, kSpacing = 1.92e-3;  // overlapping neighbours along each axis
@@ -63,32 +57,27 @@ Outcome run(int threads, bool walls) {
   s.set_local_damping(0.1);
   s.set_resort_interval(300);
   s.track_virial(true);
+  s.track_contact_forces(true);
   for (int step = 0; step < 1200; ++step) {
     if (s.cell()) s.cell()->rate = Vec3(-20.0, 10.0, 10.0);
     s.step();
   }
   Outcome o;
   Hash h;
-  const auto& p = s.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    h.add(p.s[i].x.a, 32);
-    h.add(p.s[i].v.a, 32);
-    h.add(p.s[i].w.a, 32);
-    h.add(&p.id[i], sizeof p.id[i]);
-  }
-  const auto l = s.ledger();
-  for (double x : {l.kinetic, l.strain, l.slip, l.damping_dashpot, l.damping_local, l.boundary_work})
-    h.add(&x, sizeof x);
+  add_state(h, s);
   const dem::Mat3 vir = s.force_sums().virial;
   h.add(vir.data(), 9 * sizeof(double));
   for (const auto& w : s.walls()) h.add(w.force.data(), 3 * sizeof(double));
+  h.add(s.pairs().fn.data(), s.pairs().fn.size() * sizeof(double));
   o.hash = h.h;
   o.pairs = s.pairs().count;
-  o.particles = p.size();
+  o.particles = s.particles().size();
   return o;
 }
 
 void expect_thread_independent(bool walls) {
+  // Real teams of 2 and 3 (an OMP_THREAD_LIMIT would make the comparison trivial).
+  ASSERT_GE(omp_get_thread_limit(), 3);
   const Outcome one = run(1, walls);
   // Chunked loops (not the one-chunk case, where threads would do nothing).
   ASSERT_GT(one.pairs, dem::kOneChunkContacts);
