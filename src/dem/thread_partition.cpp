@@ -13,14 +13,15 @@ void ThreadPartition::build(const PairList& pl, std::size_t particles, int threa
   chunk_begin_.assign(std::size_t(threads_) + 1, 0);
   for (int t = 0; t <= threads_; ++t)
     chunk_begin_[std::size_t(t)] = chunks_ * std::size_t(t) / std::size_t(threads_);
-  // Padding lanes of the last block (k >= count) add nothing: -2, skipped.
-  slot_.assign(2 * pl.capacity(), -2);
-  std::fill(slot_.begin(), slot_.begin() + std::ptrdiff_t(2 * pl.count), -1);
   seam_.clear();
   seam_start_.assign(1, 0);
   shares_.clear();
   block_.clear();
-  if (threads_ == 1) return;
+  slot_.clear();
+  if (threads_ == 1 || chunks_ < 2) return;  // the pair loop runs serially: nothing to split
+  // Padding lanes of the last block (k >= count) add nothing: -2, skipped.
+  slot_.assign(2 * pl.capacity(), -2);
+  std::fill(slot_.begin(), slot_.begin() + std::ptrdiff_t(2 * pl.count), -1);
 
   // The threads whose runs touch each particle: lowest and highest.
   constexpr std::int32_t kNone = -1;
