@@ -14,9 +14,7 @@
 #include "stats/hash.hpp"
 
 namespace liq::lab {
-namespace {
 
-// The executable's bytes: a checkpoint resumes bitwise only in the build that wrote it.
 std::uint64_t build_hash() {
   static const std::uint64_t h = [] {
     std::ifstream in("/proc/self/exe", std::ios::binary);
@@ -25,6 +23,8 @@ std::uint64_t build_hash() {
   }();
   return h;
 }
+
+namespace {
 
 std::string fmt(const char* f, double x) {
   char b[64];

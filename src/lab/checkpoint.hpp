@@ -11,6 +11,7 @@
 // The file is valid for one replica (the resolved config) and one build (a hash of the
 // executable): anything else starts the replica afresh, with a line that says why.
 #include <chrono>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -50,6 +51,8 @@ class Checkpoints {
 
 // The key a checkpoint is valid for: the resolved config and the executable's bytes.
 std::string checkpoint_key(const io::ReplicaSpec& spec);
+// The executable's bytes, hashed: a saved state steps bitwise only in the build that wrote it.
+std::uint64_t build_hash();
 
 // Saves or restores a result so far (every field and both record tables).
 void checkpoint_result(dem::StateArchive& a, ReplicaResult& r);

@@ -1,9 +1,12 @@
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lab/density_limits.hpp"
+#include "lab/friction_descent.hpp"
 #include "lab/specimen.hpp"
+#include "lab/specimen_cache.hpp"
 #include "lab/stage_cost.hpp"
 #include "lab/stages.hpp"
 
@@ -51,7 +54,7 @@ Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec
     if (below && above)
       mu = below->mu + (above->mu - below->mu) * (-below->error) / (above->error - below->error);
     if (!tried.empty() && mu == tried.back().mu) break;  // clamped at a table end
-    Specimen s = prepare_by_friction(m, sp, n, s3, mu, std::uint64_t(sp.seed), ServoSettings{});
+    Specimen s = compact_by_friction(m, sp, n, s3, mu, std::uint64_t(sp.seed), ServoSettings{});
     steps += s.steps;
     const double error = s.void_ratio - e_target;
     progress.info("preparation attempt " + std::to_string(k + 1) + ": mu_prep " + std::to_string(mu) +
@@ -123,13 +126,30 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
   res.particles = particle_count(m, sp, e_target);
 
   res.stage = "preparation";
+  res.Dr_tolerance = kDrTolerance;
   const auto t1 = CostClock::now();
-  Specimen specimen =
-      sp.preparation == "friction"
-          ? prepare_at_void_ratio(m, sp, res.particles, s3, limits, e_target, progress)
-          : prepare_by_radius_expansion(m, sp, res.particles, s3, e_target, std::uint64_t(sp.seed),
-                                        ServoSettings{});
-  res.cost.push_back({"preparation", specimen.steps, seconds_since(t1), specimen.attempts});
+  const std::string key = specimen_key(spec, limits);
+  std::optional<Specimen> cached = load_specimen(spec, m, key, progress);
+  Specimen specimen;
+  if (cached) {
+    specimen = std::move(*cached);
+  } else {
+    specimen =
+        sp.preparation == "friction"
+            ? prepare_at_void_ratio(m, sp, res.particles, s3, limits, e_target, progress)
+        : sp.preparation == "friction_descent"
+            ? prepare_by_friction_descent(m, sp, res.particles, s3, limits, e_target,
+                                          kDrTolerance * (limits.e_max - limits.e_min), progress)
+            : prepare_by_radius_expansion(m, sp, res.particles, s3, e_target,
+                                          std::uint64_t(sp.seed), ServoSettings{});
+  }
+  // The state a preparation ends in, before its friction gives way to the material's: between
+  // two steps, as a cached one must be.
+  if (!cached) store_specimen(spec, key, specimen, progress);
+  if (sp.preparation != "radius_expansion") restore_material_friction(m, *specimen.cell);
+  // Restored: no steps and no attempt spent now (the specimen's own steps are in /stages).
+  res.cost.push_back({"preparation", cached ? 0 : specimen.steps, seconds_since(t1),
+                      cached ? 0 : specimen.attempts});
   res.d50 = specimen.d50;
   res.mu_prep = specimen.mu_prep;
   res.e_reached = specimen.void_ratio;

@@ -24,7 +24,7 @@ struct StageCost {
   std::string stage;
   long steps = 0;           // DEM steps (preparation: of every attempt)
   double wall_seconds = 0;  // the loading stage's: the replica's time not in earlier stages
-  long attempts = 1;        // preparations made (preparation only)
+  long attempts = 1;        // preparations made (preparation only; 0: restored from the cache)
   long first_step = 0;      // the system's step count when the stage began (the loading stage's steps)
 };
 
@@ -50,6 +50,7 @@ struct ReplicaResult {
   double d50 = 0;  // m
   double e_min_dem = 0, e_max_dem = 0, e_min_lab = 0, e_max_lab = 0;
   double Dr_target = 0, Dr_reached = 0, e_reached = 0, mu_prep = 0;
+  double Dr_tolerance = 0;  // the preparation's: |Dr_reached - Dr_target| it aims within
   std::string packing_digest;  // of the prepared packing, before consolidation
   double sigma3c = 0;    // Pa, lateral effective stress at the start of loading (ru's base)
   double du_static = 0;  // Pa, pore pressure of an undrained static deviator

@@ -52,6 +52,7 @@ const std::vector<ResultField>& result_fields() {
       {"e_max_lab", "1", &R::e_max_lab},
       {"Dr_target", "1", &R::Dr_target},
       {"Dr_reached", "1", &R::Dr_reached},
+      {"Dr_tolerance", "1", &R::Dr_tolerance},
       {"e_reached", "1", &R::e_reached},
       {"mu_prep", "1", &R::mu_prep},
       {"sigma3c", "Pa", &R::sigma3c},

@@ -135,7 +135,11 @@ dem::ContactModel with_friction(const dem::ContactModelSpec& spec, double mu) {
 }
 
 std::unique_ptr<TriaxialCell> empty_cell(const io::MaterialSpec& m, const io::SpecimenSpec& s) {
-  auto system = material_system(m, material_mu(m));
+  return empty_cell(m, s, material_mu(m));
+}
+
+std::unique_ptr<TriaxialCell> empty_cell(const io::MaterialSpec& m, const io::SpecimenSpec& s, double mu) {
+  auto system = material_system(m, mu);
   if (s.geometry == "periodic") {
     system->set_periodic_cell(Vec3::Ones());
     return make_periodic_cell(std::move(system));
@@ -194,7 +198,7 @@ long hold_until_equilibrium(TriaxialCell& cell, Servo& servo, AxisControl axial,
   return k + 1;
 }
 
-Specimen prepare_by_friction(const io::MaterialSpec& m, const io::SpecimenSpec& spec,
+Specimen compact_by_friction(const io::MaterialSpec& m, const io::SpecimenSpec& spec,
                              long particles, double sigma3, double mu_prep, std::uint64_t seed,
                              const ServoSettings& servo_settings) {
   Built b = build(m, spec, particles, kStartFraction, 1.0, mu_prep, seed, nullptr);
@@ -207,9 +211,20 @@ Specimen prepare_by_friction(const io::MaterialSpec& m, const io::SpecimenSpec& 
                                      &out.equilibrium);
   out.spheres = measurement_spheres(*b.cell, spec.measurement_spheres, out.d50);
   out.void_ratio = measured_void_ratio(*b.cell, out.d50);
-  b.cell->system().set_contact_models(with_friction(m.contact, material_mu(m)),
-                                      dem::make_contact_model(m.wall_contact));
   out.cell = std::move(b.cell);
+  return out;
+}
+
+void restore_material_friction(const io::MaterialSpec& m, TriaxialCell& cell) {
+  cell.system().set_contact_models(with_friction(m.contact, material_mu(m)),
+                                   dem::make_contact_model(m.wall_contact));
+}
+
+Specimen prepare_by_friction(const io::MaterialSpec& m, const io::SpecimenSpec& spec,
+                             long particles, double sigma3, double mu_prep, std::uint64_t seed,
+                             const ServoSettings& servo_settings) {
+  Specimen out = compact_by_friction(m, spec, particles, sigma3, mu_prep, seed, servo_settings);
+  restore_material_friction(m, *out.cell);
   return out;
 }
 

@@ -26,6 +26,7 @@ struct Specimen {
   double mu_prep = 0;
   long steps = 0;
   int attempts = 1;  // preparations made to reach the target Dr (the closest is kept)
+  int descent_steps = 0;  // friction steps of a friction descent (friction_descent.hpp)
   Equilibrium equilibrium;
 };
 
@@ -35,6 +36,8 @@ dem::ContactModel with_friction(const dem::ContactModelSpec& spec, double mu);
 // A cell of the specimen's geometry holding the material's system (its friction and effects)
 // and no particles: the frame a checkpoint's state is restored into (checkpoint.hpp).
 std::unique_ptr<TriaxialCell> empty_cell(const io::MaterialSpec& m, const io::SpecimenSpec& s);
+// The same with sliding friction mu (a preparation's state is restored into it).
+std::unique_ptr<TriaxialCell> empty_cell(const io::MaterialSpec& m, const io::SpecimenSpec& s, double mu);
 
 // Number of particles for the spec (periodic: given; cylinder: from the target void ratio).
 long particle_count(const io::MaterialSpec& m, const io::SpecimenSpec& s, double e_target);
@@ -45,6 +48,13 @@ long particle_count(const io::MaterialSpec& m, const io::SpecimenSpec& s, double
 Specimen prepare_by_friction(const io::MaterialSpec& m, const io::SpecimenSpec& s, long particles,
                              double sigma3, double mu_prep, std::uint64_t seed,
                              const ServoSettings& servo);
+
+// As prepare_by_friction, but the friction stays mu_prep (a later stage of the preparation
+// goes on from there); restore_material_friction ends it.
+Specimen compact_by_friction(const io::MaterialSpec& m, const io::SpecimenSpec& s, long particles,
+                             double sigma3, double mu_prep, std::uint64_t seed,
+                             const ServoSettings& servo);
+void restore_material_friction(const io::MaterialSpec& m, TriaxialCell& cell);
 
 // Radius expansion to the target void ratio inside a fixed boundary, then consolidation.
 Specimen prepare_by_radius_expansion(const io::MaterialSpec& m, const io::SpecimenSpec& s,

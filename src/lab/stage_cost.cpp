@@ -34,7 +34,9 @@ std::string cost_line(const ReplicaResult& r) {
     std::snprintf(b, sizeof b, "%s %s %ld steps %.1f s", k ? "," : "", c.stage.c_str(), c.steps, c.wall_seconds);
     s += b;
     if (c.stage == "density limits" && c.steps == 0) s += " (cached)";
-    if (c.stage == "preparation") s += " (" + std::to_string(c.attempts) + (c.attempts == 1 ? " attempt)" : " attempts)");
+    if (c.stage == "preparation")
+      s += c.attempts == 0 ? " (cached)"
+                           : " (" + std::to_string(c.attempts) + (c.attempts == 1 ? " attempt)" : " attempts)");
     steps += c.steps;
   }
   char b[96];
