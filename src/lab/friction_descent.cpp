@@ -11,9 +11,9 @@ namespace {
 
 // The first compression aims this far below the target Dr on the reference table: one seed's
 // packing at one friction scatters by ~0.08 in Dr at 600 spheres, so it lands looser.
-constexpr double kStartBelow = 0.08;
+constexpr double kStartBelow = 0.0;
 constexpr double kAimFraction = 0.7;  // of the remaining void-ratio gap, per friction step
-constexpr double kSecondBelow = 0.25;  // if it came out denser anyway
+constexpr double kSecondBelow = 0.10;  // if it came out denser anyway
 constexpr double kFirstStep = 0.10;    // friction step, a fraction of the current friction
 constexpr double kMaxStep = 0.40;
 constexpr double kMinStep = 0.002;
@@ -52,7 +52,10 @@ Specimen prepare_by_friction_descent(const io::MaterialSpec& m, const io::Specim
   log("compression 1", mu, s.void_ratio);
   int attempts = 1;
   if (s.void_ratio < e_target - tolerance) {
-    mu = limits.mu_for_void_ratio(limits.void_ratio(std::max(0.0, Dr_target - kSecondBelow)));
+    // Denser than the target: the table's friction for a target shifted by this cloud's error,
+    // and a margin looser, so that the second compression lands looser and can descend.
+    const double Dr_first = limits.relative_density(s.void_ratio);
+    mu = limits.mu_for_void_ratio(limits.void_ratio(std::max(0.0, 2 * Dr_target - Dr_first - kSecondBelow)));
     s = compact_by_friction(m, sp, n, sigma3, mu, std::uint64_t(sp.seed), ServoSettings{});
     steps += s.steps;
     log("compression 2", mu, s.void_ratio);
