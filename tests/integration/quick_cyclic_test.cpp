@@ -227,9 +227,16 @@ TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
   const double nominal = r.cycles_run * r.steps_per_cycle;
   EXPECT_GE(double(cost.back().steps), nominal - 2);
   EXPECT_LE(double(cost.back().steps), nominal / r.clock_min + 2);
-  // The preparation's steps are the preparation stage's of /stages, every attempt included.
-  EXPECT_EQ(cost[1].steps, r.stages.front().steps);
-  EXPECT_GE(cost[1].attempts, 1);
+  // The preparation's steps are the preparation stage's of /stages, every attempt included; a
+  // specimen restored from the cache (another test prepared it first) cost none and no attempt.
+  if (cost[1].attempts == 0) {
+    EXPECT_EQ(cost[1].steps, 0);
+    EXPECT_NE(run.stdout_text.find("specimen restored from"), std::string::npos) << run.stdout_text;
+  } else {
+    EXPECT_EQ(cost[1].steps, r.stages.front().steps);
+    EXPECT_EQ(run.stdout_text.find("specimen restored from"), std::string::npos) << run.stdout_text;
+  }
+  EXPECT_GT(r.stages.front().steps, 0);
   EXPECT_GT(cost[2].steps, 0) << "consolidation";
   EXPECT_GT(cost[4].steps, 0) << "time scaling";
   EXPECT_NEAR(wall, r.wall_seconds, 1e-9 * r.wall_seconds);
