@@ -57,14 +57,17 @@ set_tests_properties(integration/quick_cyclic_test PROPERTIES COST 600 FIXTURES_
 set_tests_properties(integration/ensemble_test integration/precision_target_test integration/study_file_test
                      integration/interruption_test integration/restart_test integration/exit_codes_test
                      integration/monotonic_cu_test physics/consolidation_periodic_test physics/undrained_elastic_test
-                     PROPERTIES FIXTURES_REQUIRED quick_limits)
+                     integration/preparation_test PROPERTIES FIXTURES_REQUIRED quick_limits)
+set_tests_properties(integration/preparation_test PROPERTIES COST 60)
 # MPI: every ensemble run is `mpirun -np 1..3` of the built liq, started by the test itself. The
 # ensemble tests are three executables (determinism and durability, the precision target,
 # faults), so that -j2 spreads their ~8 CPU-min instead of queuing the suite behind one of them.
 set_tests_properties(integration/ensemble_test PROPERTIES COST 500 TIMEOUT 2400)
 set_tests_properties(integration/precision_target_test PROPERTIES COST 400 TIMEOUT 2400)
 set_tests_properties(integration/study_file_test PROPERTIES COST 200)
-set_tests_properties(integration/interruption_test PROPERTIES COST 150)
+# Its cases kill and resume replicas mid-run: each prepares its specimen, so that a replica
+# lasts long enough to be caught (the specimen cache would restore it from an earlier case).
+set_tests_properties(integration/interruption_test PROPERTIES COST 150 ENVIRONMENT "LIQ_SPECIMEN_CACHE=off")
 # The rest by their cost, longest first (without a cost they start in name order, and a
 # minute-long test last in the queue runs alone at the end).
 set_tests_properties(physics/energy_ledger_test PROPERTIES COST 110)

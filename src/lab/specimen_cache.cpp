@@ -1,5 +1,6 @@
 #include "lab/specimen_cache.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 
 #include <yaml-cpp/yaml.h>
@@ -32,6 +33,13 @@ void archive(dem::StateArchive& a, Specimen& s) {
   a.value("equilibrium", s.equilibrium);
 }
 
+// LIQ_SPECIMEN_CACHE=off (or 0): every replica prepares its own specimen, as before the cache
+// (the same results; for tests and benchmarks that need a replica's whole cost).
+bool enabled() {
+  const char* v = std::getenv("LIQ_SPECIMEN_CACHE");
+  return !(v && (std::string(v) == "off" || std::string(v) == "0"));
+}
+
 }  // namespace
 
 std::string specimen_key(const io::ReplicaSpec& spec, const DensityLimits& limits) {
@@ -47,6 +55,7 @@ std::string specimen_key(const io::ReplicaSpec& spec, const DensityLimits& limit
 
 std::optional<Specimen> load_specimen(const io::ReplicaSpec& spec, const io::MaterialSpec& prepared_with,
                                       const std::string& key, Progress& progress) {
+  if (!enabled()) return std::nullopt;
   const fs::path file = file_of(spec, key);
   std::error_code ec;
   if (!fs::exists(file, ec)) return std::nullopt;
@@ -67,6 +76,7 @@ std::optional<Specimen> load_specimen(const io::ReplicaSpec& spec, const io::Mat
 
 void store_specimen(const io::ReplicaSpec& spec, const std::string& key, Specimen& specimen,
                     Progress& progress) {
+  if (!enabled()) return;
   const fs::path file = file_of(spec, key);
   try {
     fs::create_directories(file.parent_path());

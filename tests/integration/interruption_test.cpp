@@ -33,7 +33,10 @@ std::string write_study(const std::string& name, const std::string& body) {
   return test::processes::write_study(work_dir(), name, body, 3);
 }
 
-const char* kStudy = "packings: 1\nset:\n  loading.cycles: 2\nfactors:\n  loading.amplitude: [25.0e3]\n";
+// The single-friction preparation: its packing lasts the 2 cycles (the descent's liquefies
+// within 0.3 cycle, before the first checkpoint the SIGUSR1 case waits for).
+const char* kStudy =
+    "packings: 1\nset:\n  loading.cycles: 2\n  specimen.preparation: friction\nfactors:\n  loading.amplitude: [25.0e3]\n";
 
 std::string out_path(const std::string& name) { return (work_dir() / (name + ".h5")).string(); }
 fs::path store_of(const std::string& out) { return fs::path(out).replace_extension().string() + ".replicas"; }

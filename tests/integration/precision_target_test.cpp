@@ -29,12 +29,13 @@ TEST(PrecisionTarget, SameReplicaCountAndResultsOnOneTwoAndThreeRanks) {
   // sd of ln N_L 0.56, t 12.7 at 1 degree of freedom). At a half-width of 3.8 on ln N_L the
   // Stein rule asks for ceil((12.7 * 0.56 / 3.8)^2) = 4: more than the pilots and fewer than
   // the cap of 5, so the count is the rule's, not a bound's. It must follow from the pilots
-  // alone, so every rank count agrees on it.
+  // alone, so every rank count agrees on it. (The single-friction preparation's packings: their
+  // pilots are the ones counted here.)
   const double half_width = 3.8;
   const long pilots = 3, cap = 5;
   const std::string study = write_study(
       work_dir(), "precision",
-      "set:\n  loading.cycles: 3\nfactors:\n  loading.amplitude: [80.0e3]\nprecision:\n  half_width: " +
+      "set:\n  loading.cycles: 3\n  specimen.preparation: friction\nfactors:\n  loading.amplitude: [80.0e3]\nprecision:\n  half_width: " +
           std::to_string(half_width) + "\n  pilot: " + std::to_string(pilots) + "\n  max_replicas: " +
           std::to_string(cap) + "\n");
   std::map<std::string, std::string> first;

@@ -21,6 +21,7 @@ base: {base}
 packings: 2
 set:
   loading.cycles: 3
+  specimen.preparation: friction  # its packings give the censored and the flowed replica
 conditions:
   - {{loading.amplitude: 37.5e3}}
   - {{loading.amplitude: 60.0e3}}
