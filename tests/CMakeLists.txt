@@ -46,9 +46,13 @@ set_tests_properties(physics/loading_fidelity_test PROPERTIES LABELS "physics;lo
                      DEPENDS physics/consolidation_cylinder_test)
 # Restart: the quick replica's cuts in the everyday suite; every effect, law and the cylinder
 # (~10 min; the cylinder's density limits come from the consolidation test) are `long`.
-set_tests_properties(integration/restart_test PROPERTIES COST 60 ENVIRONMENT "GTEST_FILTER=Restart.*")
+# A resumed replica must match the whole one in every group, its cost included: each prepares
+# its own specimen (with the cache, whichever ran second would restore it and cost 0 steps).
+set_tests_properties(integration/restart_test PROPERTIES COST 60
+                     ENVIRONMENT "GTEST_FILTER=Restart.*;LIQ_SPECIMEN_CACHE=off")
 add_test(NAME integration/restart_variants_long COMMAND integration_restart_test --gtest_filter=RestartVariants.*)
 set_tests_properties(integration/restart_variants_long PROPERTIES LABELS "integration;long" COST 600 TIMEOUT 3600
+                     ENVIRONMENT "LIQ_SPECIMEN_CACHE=off"
                      DEPENDS physics/consolidation_cylinder_test)
 # The quick material's density limits (~1M steps, ~30 s) are computed once, by the quick run,
 # and cached for every test that prepares a specimen of it (configs quick and monotonic_cu):

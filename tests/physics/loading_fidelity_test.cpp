@@ -36,7 +36,9 @@ TEST(LoadingFidelity, CylinderDeliversEveryPeakAndTroughUpToLiquefaction) {
                                                "specimen.size_scale=41", "specimen.relative_density=0.3",
                                                "static_shear.q=0.0", "loading.waveform=two_way_sine",
                                                "loading.amplitude=50.0e3", "loading.cycles=8",
-                                               "output.vtk_cycles=[]"});
+                                               "output.vtk_cycles=[]",
+                                               // its packing lasts 6 peaks and troughs (the descent's 3)
+                                               "specimen.preparation=friction"});
   const double sigma_d = spec.loading.amplitude;
   const auto r = run_quiet(spec);
   ASSERT_EQ(r.status, "ok") << r.reason;

@@ -57,7 +57,9 @@ struct Outcome {
 Outcome replica(long seed, double periods) {
   const auto r = run_quiet(quick_spec({"specimen.seed=" + std::to_string(seed),
                                        "time_scaling.periods_T1=" + std::to_string(periods),
-                                       "loading.cycles=" + std::to_string(kCycleLimit)}));
+                                       "loading.cycles=" + std::to_string(kCycleLimit),
+                                       // the packings this test's pairs were counted on
+                                       "specimen.preparation=friction"}));
   EXPECT_EQ(r.status, "ok") << r.reason;
   const double period = r.series.empty() ? 0.0 : r.series.back().sim_time / r.series.back().cycle;
   std::printf("  periods_T1 %.0f seed %ld: N_L %.2f%s%s, clock_min %.2f, %.4g s simulated per cycle, %.0f s\n",
