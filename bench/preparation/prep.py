@@ -3,7 +3,8 @@
 Per method: the packings within the preparation's Dr tolerance after consolidation (the Dr a
 replica is loaded at) with a Clopper-Pearson 95% interval, the packings prepared in at most two
 compressions, and the preparation's steps (the specimen's own, /stages) with their median; then
-each seed's pair side by side. Usage: prep.py DIR METHOD...
+each seed's pair side by side. Usage: prep.py DIR SEEDS METHOD... (fails unless every method has
+all seeds 1..SEEDS).
 """
 import glob
 import os
@@ -35,7 +36,7 @@ def read(path):
 
 
 def main():
-    folder, methods = sys.argv[1], sys.argv[2:]
+    folder, expected, methods = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
     runs = {}
     for m in methods:
         for p in glob.glob(os.path.join(folder, f"{m}-*.h5")):
@@ -68,6 +69,10 @@ def main():
                          f"{r['attempts']}x {r['steps']:>8d} steps".rjust(32))
         print(f"{s:>4} " + "  ".join(cells))
     print("(* outside the tolerance; Nx: compressions)")
+    missing = [(m, s) for m in methods for s in range(1, expected + 1) if s not in runs.get(m, {})]
+    if missing:
+        print(f"missing replicas: {missing}")
+        sys.exit(1)
 
 
 if __name__ == "__main__":

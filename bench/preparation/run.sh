@@ -28,6 +28,7 @@ for m in ${methods//,/ }; do
   done
 done
 run_one() {
+  set -euo pipefail  # a replica that fails fails the benchmark (xargs exits non-zero)
   local m=$1 s=$2 sets=() kv
   for kv in $EXTRA; do sets+=(--set "$kv"); done
   # A cache directory of its own per replica: the density limits are copied in, no specimen is.
@@ -53,4 +54,4 @@ export out config particles
 if [ ${#jobs[@]} -gt 0 ]; then
   printf '%s\n' "${jobs[@]}" | xargs -P 2 -L 1 bash -c 'run_one "$0" "$1"'
 fi
-/usr/bin/python3 bench/preparation/prep.py "$out" ${methods//,/ }
+/usr/bin/python3 bench/preparation/prep.py "$out" "$seeds" ${methods//,/ }

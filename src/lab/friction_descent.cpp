@@ -4,16 +4,15 @@
 #include <cmath>
 #include <string>
 
+#include "dem/error.hpp"
 #include "dem/state_archive.hpp"
+#include "lab/stop_request.hpp"
 
 namespace liq::lab {
 namespace {
 
-// The first compression aims this far below the target Dr on the reference table: one seed's
-// packing at one friction scatters by ~0.08 in Dr at 600 spheres, so it lands looser.
-constexpr double kStartBelow = 0.0;
-constexpr double kAimFraction = 0.7;  // of the remaining void-ratio gap, per friction step
-constexpr double kSecondBelow = 0.10;  // if it came out denser anyway
+constexpr double kAimFraction = 0.7;   // of the remaining void-ratio gap, per friction step
+constexpr double kSecondMargin = 0.10;  // Dr looser than the shifted target, for a second compression
 constexpr double kFirstStep = 0.10;    // friction step, a fraction of the current friction
 constexpr double kMaxStep = 0.40;
 constexpr double kMinStep = 0.002;
@@ -40,26 +39,36 @@ void set_friction(const io::MaterialSpec& m, TriaxialCell& cell, double mu) {
 Specimen prepare_by_friction_descent(const io::MaterialSpec& m, const io::SpecimenSpec& sp, long n,
                                      double sigma3, const DensityLimits& limits, double e_target,
                                      double tolerance, Progress& progress) {
-  const double Dr_target = limits.relative_density(e_target);
   long steps = 0;
   auto log = [&](const std::string& what, double mu, double e) {
     progress.info("preparation " + what + ": mu_prep " + std::to_string(mu) + ", Dr " +
                   std::to_string(limits.relative_density(e)) + " (" + std::to_string(steps) + " steps)");
   };
-  double mu = limits.mu_for_void_ratio(limits.void_ratio(std::max(0.0, Dr_target - kStartBelow)));
+  // The friction the single-friction preparation tries first, to the bit: a cloud that lands
+  // within the tolerance is its packing.
+  double mu = limits.mu_for_void_ratio(e_target);
   Specimen s = compact_by_friction(m, sp, n, sigma3, mu, std::uint64_t(sp.seed), ServoSettings{});
   steps = s.steps;
   log("compression 1", mu, s.void_ratio);
   int attempts = 1;
   if (s.void_ratio < e_target - tolerance) {
     // Denser than the target: the table's friction for a target shifted by this cloud's error,
-    // and a margin looser, so that the second compression lands looser and can descend.
-    const double Dr_first = limits.relative_density(s.void_ratio);
-    mu = limits.mu_for_void_ratio(limits.void_ratio(std::max(0.0, 2 * Dr_target - Dr_first - kSecondBelow)));
-    s = compact_by_friction(m, sp, n, sigma3, mu, std::uint64_t(sp.seed), ServoSettings{});
-    steps += s.steps;
-    log("compression 2", mu, s.void_ratio);
-    attempts = 2;
+    // and a margin looser, so that the second compression lands looser and can descend. The
+    // first stays if it ends closer (e(mu) of one cloud is not monotone).
+    const double Dr_target = limits.relative_density(e_target), Dr_first = limits.relative_density(s.void_ratio);
+    const double mu2 =
+        limits.mu_for_void_ratio(limits.void_ratio(std::max(0.0, 2 * Dr_target - Dr_first - kSecondMargin)));
+    if (mu2 != mu) {  // else the table is clamped: the same compression again
+      Specimen second = compact_by_friction(m, sp, n, sigma3, mu2, std::uint64_t(sp.seed), ServoSettings{});
+      steps += second.steps;
+      log("compression 2", mu2, second.void_ratio);
+      attempts = 2;
+      if (second.void_ratio >= e_target - tolerance ||
+          std::abs(second.void_ratio - e_target) < std::abs(s.void_ratio - e_target)) {
+        s = std::move(second);
+        mu = mu2;
+      }
+    }
   }
   double step = kFirstStep;
   int taken = 0;
@@ -73,12 +82,25 @@ Specimen prepare_by_friction_descent(const io::MaterialSpec& m, const io::Specim
   best.state = last;
   while (s.void_ratio > e_target + tolerance && taken < kMaxDescentSteps && step >= kMinStep) {
     const double trial = mu * (1 - step);
+    if (!(trial < mu)) break;  // frictionless already: nothing left to lower
     set_friction(m, *s.cell, trial);
     Servo servo(*s.cell, ServoSettings{});
     Equilibrium eq;
-    steps += hold_until_equilibrium(*s.cell, servo, AxisControl::stress(sigma3),
-                                    AxisControl::stress(sigma3), 0.01, kMaxHoldSteps, &eq);
     ++taken;
+    try {
+      steps += hold_until_equilibrium(*s.cell, servo, AxisControl::stress(sigma3), AxisControl::stress(sigma3),
+                                      0.01, kMaxHoldSteps, &eq);
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const dem::Error&) {  // the engine's own failures (an instability) end the replica
+      throw;
+    } catch (const std::runtime_error& e) {  // a step that does not settle: undone, as an overshoot
+      steps += kMaxHoldSteps;
+      log("friction step " + std::to_string(taken) + " (did not settle: " + e.what() + ")", trial, s.void_ratio);
+      restore(sys, last);
+      step *= 0.5;
+      continue;
+    }
     const double e = measured_void_ratio(*s.cell, s.d50);
     log("friction step " + std::to_string(taken), trial, e);
     if (std::abs(e - e_target) < best.error) best = {std::abs(e - e_target), trial, e, save(sys), eq};

@@ -126,7 +126,7 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
   res.particles = particle_count(m, sp, e_target);
 
   res.stage = "preparation";
-  res.Dr_tolerance = kDrTolerance;
+  res.Dr_tolerance = sp.preparation == "radius_expansion" ? 0.0 : kDrTolerance;  // that one aims at none
   const auto t1 = CostClock::now();
   const std::string key = specimen_key(spec, limits);
   std::optional<Specimen> cached = load_specimen(spec, m, key, progress);

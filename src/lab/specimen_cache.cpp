@@ -63,12 +63,17 @@ std::optional<Specimen> load_specimen(const io::ReplicaSpec& spec, const io::Mat
     progress.info("specimen cache " + file.string() + " not used (" + problem + "): preparing afresh");
     return std::nullopt;
   }
-  io::CheckpointHeader header;
-  dem::StateArchive a(dem::StateArchive::Mode::restore, io::read_checkpoint(file.string(), header));
   Specimen s;
-  archive(a, s);
-  s.cell = empty_cell(prepared_with, spec.specimen, s.mu_prep);  // the law the state was saved under
-  s.cell->system().checkpoint(a);
+  try {
+    io::CheckpointHeader header;
+    dem::StateArchive a(dem::StateArchive::Mode::restore, io::read_checkpoint(file.string(), header));
+    archive(a, s);
+    s.cell = empty_cell(prepared_with, spec.specimen, s.mu_prep);  // the law the state was saved under
+    s.cell->system().checkpoint(a);
+  } catch (const std::exception& e) {  // sealed whole but unreadable here: prepare instead
+    progress.info("specimen cache " + file.string() + " not used (" + std::string(e.what()) + "): preparing afresh");
+    return std::nullopt;
+  }
   s.spheres = measurement_spheres(*s.cell, spec.specimen.measurement_spheres, s.d50);
   progress.info("specimen restored from " + file.string());
   return s;

@@ -49,15 +49,16 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 // Breaking the restore (a scalar of the specimen or its friction state not carried, the state
 // saved after the material's friction is set) changes the records or stops the second run
 // hitting, which this test names.
-TEST(Preparation, ACachedSpecimenGivesTheSameReplicaBitForBit) {
-  const fs::path dir = fs::path(LIQ_BINARY_DIR) / "test-specimen-cache";
+void expect_cached_replica_is_the_prepared_one(const std::string& method) {
+  SCOPED_TRACE(method);
+  const fs::path dir = fs::path(LIQ_BINARY_DIR) / ("test-specimen-cache-" + method);
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto& e : fs::directory_iterator(test::test_cache_dir()))  // the limits, not a specimen
     if (e.path().filename().string().rfind("density_limits_", 0) == 0) fs::copy(e.path(), dir / e.path().filename());
   const auto spec = io::read_replica_spec(test::config_path("quick.yaml"),
                                           {"specimen.particles=300", "specimen.seed=2", "loading.cycles=2",
-                                           "cache_dir=" + dir.string()});
+                                           "specimen.preparation=" + method, "cache_dir=" + dir.string()});
   const lab::ReplicaResult a = test::run_quiet(spec);
   const lab::ReplicaResult b = test::run_quiet(spec);
   ASSERT_EQ(a.status, "ok") << a.reason;
@@ -86,6 +87,13 @@ TEST(Preparation, ACachedSpecimenGivesTheSameReplicaBitForBit) {
       ASSERT_TRUE(same_bits(a.series[k].*f.member, b.series[k].*f.member))
           << "record " << k << ", " << f.name << ": " << a.series[k].*f.member << " vs " << b.series[k].*f.member;
   fs::remove_all(dir);
+}
+
+// Both friction preparations: the descent may end in a restore of its own closest state, the
+// single-friction one never restores, so between them a state the checkpoint misses would show.
+TEST(Preparation, ACachedSpecimenGivesTheSameReplicaBitForBit) {
+  expect_cached_replica_is_the_prepared_one("friction_descent");
+  expect_cached_replica_is_the_prepared_one("friction");
 }
 
 }  // namespace
