@@ -17,7 +17,6 @@ constexpr double kFirstStep = 0.10;    // friction step, a fraction of the curre
 constexpr double kMaxStep = 0.40;
 constexpr double kMinStep = 0.002;
 constexpr int kMaxDescentSteps = 40;
-constexpr long kMaxHoldSteps = 4000000;
 
 dem::StateArchive::Blocks save(dem::System& s) {
   dem::StateArchive a(dem::StateArchive::Mode::save);
@@ -89,13 +88,13 @@ Specimen prepare_by_friction_descent(const io::MaterialSpec& m, const io::Specim
     ++taken;
     try {
       steps += hold_until_equilibrium(*s.cell, servo, AxisControl::stress(sigma3), AxisControl::stress(sigma3),
-                                      0.01, kMaxHoldSteps, &eq);
+                                      0.01, kMaxPrepSteps, &eq);
     } catch (const Interrupted&) {
       throw;
     } catch (const dem::Error&) {  // the engine's own failures (an instability) end the replica
       throw;
     } catch (const std::runtime_error& e) {  // a step that does not settle: undone, as an overshoot
-      steps += kMaxHoldSteps;
+      steps += kMaxPrepSteps;
       log("friction step " + std::to_string(taken) + " (did not settle: " + e.what() + ")", trial, s.void_ratio);
       restore(sys, last);
       step *= 0.5;

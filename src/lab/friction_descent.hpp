@@ -1,11 +1,12 @@
 #pragma once
 // Preparation by friction descent (DESIGN.md section 4; the method of YADE's triaxial scripts,
-// made to stop at a void ratio): the cloud is compressed to sigma'_3c at a friction that leaves
-// it looser than the target, then the friction is lowered in steps under the servo, the packing
-// relaxing at each. A packing's void ratio only falls as its friction does, but in jumps: it
-// holds while the friction falls, then collapses. So each step starts from the saved state of
-// the last one that stayed looser than the target, and a step that overshoots is undone and
-// taken again at half the size. One compression instead of one per trial friction.
+// made to stop at a void ratio): the cloud is compressed to sigma'_3c at the friction the
+// density-limit table gives for the target (once more, looser, if it came out denser), then, if
+// it is looser than the target, the friction is lowered in steps under the servo, the packing
+// relaxing at each. Its void ratio falls with the friction, but in jumps: it holds while the
+// friction falls, then collapses. So each step starts from the saved state of the last one
+// that stayed looser than the target, and a step that overshoots is undone and taken again at
+// half the size. One or two compressions instead of one per trial friction.
 #include "lab/density_limits.hpp"
 #include "lab/replica.hpp"
 #include "lab/specimen.hpp"

@@ -19,7 +19,6 @@ namespace {
 using dem::Vec3;
 constexpr double kStartFraction = 0.30;   // solid fraction of the random addition
 constexpr double kPrepDamping = 0.7;      // local damping during preparation (the paper's)
-constexpr long kMaxPrepSteps = 4000000;
 
 double solid_volume(const std::vector<double>& r) {
   double v = 0;

@@ -30,6 +30,9 @@ struct Specimen {
   Equilibrium equilibrium;
 };
 
+// The most steps a preparation's servo may take to reach equilibrium at one friction.
+inline constexpr long kMaxPrepSteps = 4000000;
+
 // The contact model of the material with another friction coefficient.
 dem::ContactModel with_friction(const dem::ContactModelSpec& spec, double mu);
 
