@@ -11,4 +11,6 @@ void add_list_command(CLI::App& app);
 void add_data_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_loop_command(CLI::App& app);
+void add_synth_command(CLI::App& app);
 }

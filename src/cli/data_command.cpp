@@ -37,9 +37,11 @@ int check(const std::string& file) {
   }
   std::map<std::string, int> by_source;
   for (const auto& t : set.tests) ++by_source[t.source];
-  std::printf("%s: '%s', %zu tests (%d lab, %d model), %zu plan rows, %zu model parameters, %zu claims\n",
-              file.c_str(), set.name.c_str(), set.tests.size(), by_source["lab"], by_source["model"], set.plan.size(),
-              set.parameters.size(), set.claims.size());
+  std::string synthetic;
+  if (by_source["synthetic"]) synthetic = ", " + std::to_string(by_source["synthetic"]) + " synthetic";
+  std::printf("%s: '%s', %zu tests (%d lab, %d model%s), %zu plan rows, %zu model parameters, %zu claims\n",
+              file.c_str(), set.name.c_str(), set.tests.size(), by_source["lab"], by_source["model"], synthetic.c_str(),
+              set.plan.size(), set.parameters.size(), set.claims.size());
   const auto findings = loop::check_measured_set(set);
   print(findings, "inconsistent", "inconsistencies");
   print(findings, "implausible", "implausible against a physical bound (or a measuring error)");

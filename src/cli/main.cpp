@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   liq::cli::add_list_command(app);
   liq::cli::add_data_command(app);
   liq::cli::add_calibrate_command(app);
+  liq::cli::add_loop_command(app);
+  liq::cli::add_synth_command(app);
   liq::cli::add_report_command(app);
   try {
     app.parse(argc, argv);

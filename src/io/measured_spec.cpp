@@ -35,6 +35,10 @@ struct Key {
 };
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// lab: a measurement; model: another model's output; synthetic: data `liq synth` made with the
+// model (a stand-in for lab data in the loop's proofs).
+const std::vector<std::string> kSources = {"lab", "model", "synthetic"};
+
 const std::vector<Key> kConditionKeys = {
     {"sigma3c", &kPressure, 0, kInf, "effective confining pressure sigma'_3c"},
     {"q_s", &kPressure, 0, kInf, "static deviator stress"},
@@ -180,8 +184,8 @@ Quantity read_quantity_map(ConfigReader& q, const std::string& where, const Key&
   out.provenance = q.text("provenance", from.provenance);
   if (out.provenance.empty())
     throw ConfigError(where + " has no provenance (give 'provenance:' here or on its entry: table, row, section)");
-  out.source = q.has("source") ? q.choice("source", {"lab", "model"}) : from.source;
-  if (out.source.empty()) throw ConfigError(where + " has no source (lab or model; here or on its entry)");
+  out.source = q.has("source") ? q.choice("source", kSources) : from.source;
+  if (out.source.empty()) throw ConfigError(where + " has no source (lab, model or synthetic; here or on its entry)");
   if (with_criterion) out.criterion = q.text("criterion", "");
   out.note = q.text("note", "");
   q.finish();
@@ -234,8 +238,8 @@ Conditions read_conditions(ConfigReader& r, const Inherited& from) {
 Inherited entry_origin(ConfigReader& r, const Inherited& outer, bool source_required) {
   Inherited in;
   in.provenance = r.text("provenance", outer.provenance);
-  in.source = source_required ? r.choice("source", {"lab", "model"})
-                              : (r.has("source") ? r.choice("source", {"lab", "model"}) : outer.source);
+  in.source = source_required ? r.choice("source", kSources)
+                              : (r.has("source") ? r.choice("source", kSources) : outer.source);
   return in;
 }
 
@@ -262,7 +266,7 @@ Claim read_claim(ConfigReader& c) {
   out.text = c.text("text", "");
   out.note = c.text("note", "");
   out.provenance = c.text("provenance");
-  const Inherited from{out.provenance, c.has("source") ? c.choice("source", {"lab", "model"}) : "model"};
+  const Inherited from{out.provenance, c.has("source") ? c.choice("source", kSources) : "model"};
   std::vector<std::string> outcome_names;
   for (const Key& k : kOutcomeKeys) outcome_names.push_back(k.key);
   std::vector<std::string> condition_names;

@@ -26,7 +26,8 @@ struct Quantity {
   double sd = kNone;                // standard uncertainty (SI), where published
   double sigma_ln = kNone;          // uncertainty of ln(value), where given
   std::string provenance;           // table, row, column or section
-  std::string source;               // "lab" (a measurement) or "model" (another model's output)
+  std::string source;               // "lab" (a measurement), "model" (another model's output) or
+                                    // "synthetic" (made by `liq synth` for the loop's proofs)
   std::string criterion;            // N_L only: the liquefaction criterion, "" = not stated
   std::string note;
   std::string where;  // "file:line: key '...'"
@@ -52,7 +53,7 @@ struct PlanRow {
 struct MeasuredTest {
   std::string id, label;     // label: the row's label as published
   std::string test;          // "cyclic" | "monotonic_cu"
-  std::string source;        // "lab" | "model"
+  std::string source;        // "lab" | "model" | "synthetic"
   std::string provenance, where;
   long plan_row = 0;         // conditions not given here come from this plan row (0: none)
   Conditions conditions;     // after the plan row's were filled in
