@@ -89,13 +89,10 @@ Selected select_conditions(const io::MeasuredSet& set, const LoopRequest& r) {
     s.conditions.push_back(c);
     s.values.push_back(v);
   }
-  if (s.conditions.empty())
-    throw io::ConfigError(r.measured + ": no cyclic test with an N_L " +
-                          (r.tests.empty() ? "of source " + r.source : std::string("among the --test ids")));
-  if (!r.tests.empty())
-    for (const auto& id : r.tests)
-      if (std::none_of(s.conditions.begin(), s.conditions.end(), [&](const auto& c) { return c.id == id; }))
-        throw io::ConfigError(r.measured + ": --test " + id + " is not a cyclic test with an N_L in this data set");
+  for (const auto& id : r.tests)
+    if (std::none_of(s.conditions.begin(), s.conditions.end(), [&](const auto& c) { return c.id == id; }))
+      throw io::ConfigError(r.measured + ": --test " + id + " is not a cyclic test with an N_L in this data set");
+  if (s.conditions.empty()) throw io::ConfigError(r.measured + ": no cyclic test with an N_L of source " + r.source);
   return s;
 }
 
