@@ -1,5 +1,6 @@
 """The one reader of liq's HDF5 files for analysis/: the layout the README documents
-("Replica file (HDF5)", "Study file (HDF5)"), read through h5py and nothing else.
+("Replica file (HDF5)", "Study file (HDF5)", the loop file of "The loop"), read through h5py
+and nothing else.
 
 A study file gives its conditions, its replica table, its summary (conditions, curves with
 their band, effects) and every distinct replica's file under /replicas/<id>; a replica file
@@ -104,9 +105,40 @@ class Study:
         return self.table[name][i]
 
 
+class Loop:
+    """A loop file (liq loop -o FILE.h5): the verdict, per condition measured, model before and
+    after, the residual tests, the candidates' scores and signatures, the null draws."""
+
+    def __init__(self, path):
+        self.path = path
+        with h5py.File(path, "r") as f:
+            if _text(f.attrs.get("kind", "")) != "loop":
+                raise ValueError(f"{path}: not a liq loop file (attribute kind is not 'loop')")
+            self.attrs = _attrs(f)
+            self.conditions = _columns(f["conditions"])
+            self.diagnosis = _columns(f["diagnosis"])
+            self.candidates = _columns(f["candidates"])
+            self.discrepancy = dict(_columns(f["discrepancy"]), **_attrs(f["discrepancy"]))
+            self.sensitivity = _attrs(f["sensitivity"]) if "sensitivity" in f else {}
+            self.null_draws = _attrs(f["null_draws"]) if "null_draws" in f else {}
+            self.signatures = {}
+            for name, g in f["signatures"].items():
+                self.signatures[name] = dict(_columns(g), **_attrs(g))
+            self.covariance = np.asarray(f["covariance"][()])
+        self.nan_reasons = {"/conditions/model_after": "no estimate after (see why)",
+                            "/conditions/model_before": "no model estimate (see why)"}
+
+    @property
+    def used(self):
+        """Indices of the conditions that entered the comparison."""
+        return [i for i, u in enumerate(self.conditions["used"]) if u]
+
+
 def kind(path):
-    """'study', 'replica' or '' for another file."""
+    """'study', 'replica', 'loop' or '' for another file."""
     with h5py.File(path, "r") as f:
+        if _text(f.attrs.get("kind", "")) == "loop":
+            return "loop"
         if "study" in f:
             return "study"
         if "result" in f:

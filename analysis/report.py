@@ -1,6 +1,6 @@
-"""liq report: a study file's figures and tables as one self-contained page.
+"""liq report: a study file's (or a loop file's) figures and tables as one self-contained page.
 
-    /usr/bin/python3 analysis/report.py STUDY.h5 -o report/ [--measured POINTS.json]
+    /usr/bin/python3 analysis/report.py STUDY.h5|LOOP.h5 -o report/ [--measured POINTS.json]
 
 (`liq report` runs this.) Writes report/index.html with the summary tables, a model-status
 block and every figure as PNG and SVG beside it; nothing is fetched from anywhere. Every number
@@ -225,6 +225,90 @@ figcaption{font-size:12.5px;color:#4a5263;margin-top:4px}.grid{display:grid;grid
 """
 
 
+def loop_page(loop, outdir, source):
+    """A loop file's page: the verdict and its evidence, per condition measured against the
+    model before and after, the residual tests, the candidates, and the loop's figures."""
+    import fig_loop
+    a = loop.attrs
+    p = Page(loop)
+    progress("figure: measured against the model, before and after")
+    figs = [("loop_conditions", "Per condition: measured N_L, the model before and after with their 95% intervals",
+             fig_loop.conditions(loop, outdir))]
+    progress("figure: candidates and signatures")
+    figs.append(("loop_candidates", "Each candidate's AICc against the generic term (a level and a slope per "
+                 "varying descriptor) and its signature at the prior's far end", fig_loop.candidates(loop, outdir)))
+    progress("figure: residual against each descriptor")
+    figs.append(("loop_residuals", "The residual against each descriptor that varies in the data, before and after",
+                 fig_loop.residuals(loop, outdir)))
+    c = loop.conditions
+    rows = []
+    for i in range(len(c["id"])):
+        ci = lambda key: (p.num(f"/conditions/model_{key}", i, c[f"model_{key}"][i]) + " [" +  # noqa: E731
+                          p.num(f"/conditions/{key}_lo95", i, c[f"{key}_lo95"][i]) + ", " +
+                          p.num(f"/conditions/{key}_hi95", i, c[f"{key}_hi95"][i]) + "]")
+        rows.append([html.escape(c["id"][i]), p.num("/conditions/N_measured", i, c["N_measured"][i]),
+                     p.num("/conditions/sigma_ln", i, c["sigma_ln"][i]), ci("before"), ci("after"),
+                     p.num("/conditions/residual_before", i, c["residual_before"][i]),
+                     p.num("/conditions/residual_after", i, c["residual_after"][i]),
+                     html.escape(c["why"][i]) or "compared"])
+    cond = table(["test", "measured N_L (cycles)", "lab sigma of ln N_L", "model before [95%] (cycles)",
+                  "model after [95%] (cycles)", "residual before (ln)", "residual after (ln)", "status"], rows)
+    d = loop.diagnosis
+    rows = [[html.escape(d["name"][k]), p.num("/diagnosis/estimate", k, d["estimate"][k]),
+             p.num("/diagnosis/se", k, d["se"][k]), p.num("/diagnosis/z", k, d["z"][k]),
+             p.num("/diagnosis/p", k, d["p"][k]), p.num("/diagnosis/p_holm", k, d["p_holm"][k]),
+             "significant" if d["rejected"][k] else "-"] for k in range(len(d.get("name", [])))]
+    diag = table(["test", "estimate", "se", "z", "p", "Holm p", "at alpha"], rows)
+    k = loop.candidates
+    rows = [[html.escape(k["name"][j]), p.num("/candidates/magnitude", j, k["magnitude"][j]),
+             p.num("/candidates/prior_lo", j, k["prior_lo"][j]) + " to " +
+             p.num("/candidates/prior_hi", j, k["prior_hi"][j]),
+             p.num("/candidates/chi2", j, k["chi2"][j]), p.num("/candidates/aicc", j, k["aicc"][j]),
+             "yes" if k["explains"][j] else "no", p.num("/candidates/needed", j, k["needed"][j])]
+            for j in range(len(k.get("name", [])))]
+    cand = table(["candidate", "fitted magnitude", "prior", "chi2", "AICc", "leaves no significant residual",
+                  "magnitude needed without bounds"], rows)
+    names = html.escape(str(a.get("names", "")))
+    status = [["verdict", f"<b>{html.escape(str(a.get('verdict', '')))}</b>" + (f" ({names})" if names else "") +
+               f": {html.escape(str(a.get('reason', '')))}"],
+              ["last line", f"<code>{html.escape(str(a.get('last_line', '')))}</code>"],
+              ["generic term", f"{html.escape(', '.join(loop.discrepancy.get('terms', [])))}: AICc "
+               f"{fmt(float(loop.discrepancy.get('aicc', float('nan'))))}"],
+              ["with the lab's sigma at " + fmt(float(loop.sensitivity.get("sigma_lnN", float("nan")))),
+               html.escape(str(loop.sensitivity.get("verdict", "-"))) + " " +
+               html.escape(str(loop.sensitivity.get("names", "")))],
+              ["re-calibrated at each magnitude", "yes" if int(a.get("recalibrated", 0)) else
+               "no (no calibrated material yet): signatures measured on the base as it is"],
+              ["calibration uncertainty", html.escape(str(a.get("calibration_uncertainty", "")))],
+              ["specimen offset", f"{fmt(float(a.get('offset', 0)))} +- {fmt(float(a.get('offset_sd', 0)))} (ln N_L)"],
+              ["command", f"<code>{html.escape(str(a.get('command', '')))}</code>"],
+              ["code", f"liq {html.escape(str(a.get('code_version', '?')))}"]]
+    if loop.null_draws:
+        nd = loop.null_draws
+        status.append(["null draws", f"{int(nd['draws'])} draws: effect {int(nd['effect'])}, ambiguous "
+                       f"{int(nd['ambiguous'])}, unexplained {int(nd['unexplained'])}, none {int(nd['none'])}; "
+                       f"Clopper-Pearson 95% upper bound of an effect {fmt(float(nd['effect_upper95']))}"])
+    out = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>liq report: loop</title>"
+           f"<style>{CSS}</style></head><body>",
+           f"<header><h1>liq report: loop</h1><p>{html.escape(os.path.abspath(source))}</p></header><main>",
+           "<section><h2>Verdict</h2>" + table(["", ""], status) + "</section>",
+           "<section><h2>Conditions</h2>" + cond + "<p>Residual: ln N_model - ln N_measured (the model's "
+           "censored log-normal median, plus the specimen offset). A dash: no estimate (status says why).</p>"
+           "</section>",
+           "<section><h2>Residual pattern</h2>" + diag + "<p>Generalised least squares on the residual's "
+           "covariance (the lab's scatter, the model's estimates correlated through shared packings, the "
+           "specimen offset); Holm-corrected over the tests.</p></section>",
+           "<section><h2>Candidates</h2>" + cand + "</section>",
+           "<section><h2>Figures</h2><div class=\"grid\">"]
+    for stem, caption, png in figs:
+        out.append(f'<figure id="{stem}"><img src="{png}" alt="{html.escape(caption)}">'
+                   f'<figcaption>{html.escape(caption)} (<a href="{stem}.svg">SVG</a>)</figcaption></figure>')
+    out.append("</div></section></main></body></html>")
+    with open(os.path.join(outdir, "index.html"), "w") as f:
+        f.write("\n".join(out))
+    progress(f"wrote {os.path.join(outdir, 'index.html')} ({len(figs)} figures)")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description="liq report: figures and tables of a liq study file")
     ap.add_argument("file")
@@ -232,9 +316,13 @@ def main(argv=None):
     ap.add_argument("--measured", help="JSON list of measured points (written by liq report --measured)")
     a = ap.parse_args(argv)
     kind = liqh5.kind(a.file)
+    if kind == "loop":
+        os.makedirs(a.output, exist_ok=True)
+        progress(f"reading {a.file}")
+        return loop_page(liqh5.Loop(a.file), a.output, a.file)
     if kind != "study":
-        sys.exit(f"report: {a.file} is {'a replica file' if kind == 'replica' else 'not a liq study file'}: "
-                 "liq report reads a study file (liq ensemble -o FILE.h5)")
+        sys.exit(f"report: {a.file} is {'a replica file' if kind == 'replica' else 'not a liq study or loop file'}: "
+                 "liq report reads a study file (liq ensemble -o FILE.h5) or a loop file (liq loop -o FILE.h5)")
     os.makedirs(a.output, exist_ok=True)
     progress(f"reading {a.file}")
     study = liqh5.Study(a.file)

@@ -1,4 +1,4 @@
-// `liq report FILE.h5 -o DIR [--measured M.yaml]` (issue 17): a study file's figures and tables
+// `liq report FILE.h5 -o DIR [--measured M.yaml]` (issue 17): a study (or loop) file's figures and tables
 // as one self-contained page, DIR/index.html. The figures are analysis/'s Python (Debian's
 // /usr/bin/python3 with numpy, h5py and matplotlib), which reads only the documented HDF5
 // layout; this command finds it, turns a measured data set (read and validated here, by the one
@@ -131,7 +131,7 @@ void add_report_command(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("report", "figures and tables of a study file as report/index.html");
-  cmd->add_option("file", o->file, "study file (liq ensemble -o FILE.h5)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", o->file, "study file (liq ensemble -o FILE.h5) or loop file (liq loop -o FILE.h5)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "directory for index.html and the figures [report]");
   cmd->add_option("--measured", o->measured, "measured data set to overlay on the resistance curve")
       ->check(CLI::ExistingFile);

@@ -1,4 +1,4 @@
-"""Checks of a `liq report` directory against the study file it was made from, independent of
+"""Checks of a `liq report` directory against the study (or loop) file it was made from, independent of
 analysis/ (plain h5py and html.parser): every file the page references exists and is not empty,
 and every number in its tables equals the dataset and row it names (data-h5, data-row, times
 data-scale) at the precision printed, under the header of that dataset and in its row; every
@@ -29,6 +29,12 @@ HEADERS = {
     "sd of ln N_L between packings": "tau_packing", "pairs": "pairs", "censored pairs": "censored_pairs",
     "change of ln N_L [95% CI]": "change_lnN", "condition": "condition", "packing": "packing",
     "N_L (cycles)": "N_L", "peak r_u": "ru_peak",
+    # a loop file's page
+    "measured N_L (cycles)": "N_measured", "lab sigma of ln N_L": "sigma_ln",
+    "model before [95%] (cycles)": "model_before|before", "model after [95%] (cycles)": "model_after|after",
+    "residual before (ln)": "residual_before", "residual after (ln)": "residual_after", "estimate": "estimate",
+    "se": "se", "z": "z", "p": "p", "Holm p": "p_holm", "fitted magnitude": "magnitude",
+    "prior": "prior", "chi2": "chi2", "AICc": "aicc", "magnitude needed without bounds": "needed",
 }
 
 
@@ -116,9 +122,11 @@ def check_numbers(study, page):
             if not printed_equal(text, value):
                 failures.append(f"{path}[{row}] = {value!r} printed as {text!r}")
             base = path.rsplit("/", 1)[-1]
-            for suffix in ("_lo", "_hi"):
-                base = base[: -len(suffix)] if base.endswith(suffix) else base
-            if HEADERS.get(header) != base:
+            for suffix in ("_lo95", "_hi95", "_lo", "_hi"):
+                if base.endswith(suffix):
+                    base = base[: -len(suffix)]
+                    break
+            if base not in HEADERS.get(header, "").split("|"):
                 failures.append(f"{path}[{row}] shown under the header {header!r} of table {table}")
             if row != tr - 1:  # tr 0 is the header row
                 failures.append(f"{path}[{row}] shown in row {tr - 1} of table {table}")
@@ -166,6 +174,42 @@ def check_marks(study, report_dir):
     return failures
 
 
+def check_loop_marks(loop, report_dir):
+    """Every condition of a loop file has its measured point, and its model before and after
+    where they have an estimate, in loop_conditions.svg; every candidate with a finite AICc its
+    bar in loop_candidates.svg, and every signature its line."""
+    import re
+    failures = []
+
+    def ids(name):
+        with open(os.path.join(report_dir, name)) as fh:
+            return set(re.findall(r'id="([^"]+)"', fh.read()))
+
+    cond, cand = ids("loop_conditions.svg"), ids("loop_candidates.svg")
+    with h5py.File(loop, "r") as f:
+        c = f["conditions"]
+        for i in range(len(c["id"])):
+            if f"measured-c{i}" not in cond:
+                failures.append(f"condition {i} has no measured point in loop_conditions.svg")
+            for arm in ("before", "after"):
+                if math.isfinite(c[f"model_{arm}"][i]) and f"{arm}-c{i}" not in cond:
+                    failures.append(f"condition {i} has no model {arm} in loop_conditions.svg")
+        k = f["candidates"]
+        for j in range(len(k["aicc"])):
+            if math.isfinite(k["aicc"][j]) and f"candidate-{j}" not in cand:
+                failures.append(f"candidate {j} has no bar in loop_candidates.svg")
+        for name in f["signatures"]:
+            if len(f["signatures"][name]["magnitudes"]) and f"signature-{name}" not in cand:
+                failures.append(f"signature {name} has no line in loop_candidates.svg")
+    return failures
+
+
+def is_loop(path):
+    with h5py.File(path, "r") as f:
+        v = f.attrs.get("kind", "")
+        return (v.decode() if isinstance(v, bytes) else str(v)) == "loop"
+
+
 def check_browser(report_dir):
     """(failures, skip reason)."""
     try:
@@ -211,7 +255,8 @@ def check_browser(report_dir):
 def main(argv):
     study, report_dir = argv[1], argv[2]
     page, failures = check_files(report_dir)
-    failures += check_numbers(study, page) + check_marks(study, report_dir)
+    failures += check_numbers(study, page)
+    failures += check_loop_marks(study, report_dir) if is_loop(study) else check_marks(study, report_dir)
     print(f"report_check: {len(page.refs)} referenced files, {len(page.numbers)} table numbers checked")
     if "--browser" in argv:
         f, skip = check_browser(report_dir)
