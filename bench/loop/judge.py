@@ -2,7 +2,8 @@
 "Loop file (HDF5)"): an effect's data named (effect, or ambiguous with it named; the confusable
 pair fluid_drag / rate_friction may come out ambiguous, never as a third effect) with the RMSE
 after <= 1.5x the realised noise; a change outside the library unexplained or none; noise-only
-draws adding an effect in <= 10% with the Clopper-Pearson 95% upper bound <= 12%.
+draws adding an effect in <= 10% with the Clopper-Pearson 95% upper bound <= 12%, and the one
+null draw on packings of its own adding none.
 Usage: judge.py CASE:NOISE_RMS:LOOP.h5 ..."""
 import sys
 
@@ -26,9 +27,8 @@ def main(entries):
             if case == "null":
                 nd = f["null_draws"].attrs
                 draws, added, upper = int(nd["draws"]), int(nd["effect"]), float(nd["effect_upper95"])
-                holds = added <= 0.10 * draws and upper <= 0.12
-                verdict = f"{added}/{draws} added"
-                names = [f"CP upper {upper:.3f}"]
+                holds = added <= 0.10 * draws and upper <= 0.12 and verdict != "effect"
+                names = [f"bootstrap: {added}/{draws} added, CP upper {upper:.3f}"]
             elif case == "outside":
                 holds = verdict in ("unexplained", "none")
             else:

@@ -4,14 +4,17 @@
 # size and with the base parameters perturbed, noise sigma_lnN 0.3; `liq loop`, untold, must name
 # the effect and bring the RMSE of ln N_L to <= 1.5x the realised noise; a change outside the
 # library must come out unexplained or none; noise-only draws must add an effect in <= 10%
-# (Clopper-Pearson 95% upper bound <= 12%). One loop store serves every case: the model's base
+# (Clopper-Pearson 95% upper bound <= 12%), and the one null draw on packings of its own must
+# add none. One loop store serves every case: the model's base
 # and signature runs are computed once and reused; each case adds its data's judgement and, when
 # it names a winner, one run with it. Resumable: rerun the same command after a stop.
 # Usage: bash bench/loop/run.sh [packings=8] [cycles=30] [case]...
 #   case NAME=VALUE  data made with a loop candidate at that magnitude (liq loop --help);
 #   case outside     data made with a change outside the library ($OUTSIDE);
-#   case null        data made with no effect and no noise, judged $NULL_DRAWS times with noise.
-#   default cases: rate_friction=0.02 partial_drainage=6.5e-8 hertz_mindlin=1 fluid_drag=0.2 outside null
+#   case null        data made with no effect (one null draw on packings of its own), and the null
+#                    case's rate by $NULL_DRAWS parametric-bootstrap draws (liq loop --null-draws).
+#   default cases: rate_friction=0.015 partial_drainage=5e-8 hertz_mindlin=1 fluid_drag=0.15 outside null
+#   (magnitudes between the measured ones: the loop interpolates its signatures)
 # Environment (defaults): SYNTH_PARTICLES (800) and LOOP_PARTICLES (600); FREQUENCIES ("0.5, 1.0,
 # 2.5") and AMPLITUDES ("35.0e3, 45.0e3") of the data; CANDIDATES (every one); MAGNITUDES (3);
 # PRIORS, wider priors given to the loop for the proof ("fluid_drag=0:0.2
@@ -29,7 +32,7 @@ packings=${1:-8}
 cycles=${2:-30}
 shift $(( $# > 2 ? 2 : $# )) || true
 cases=("$@")
-[ ${#cases[@]} -gt 0 ] || cases=(rate_friction=0.02 partial_drainage=6.5e-8 hertz_mindlin=1 fluid_drag=0.2 outside null)
+[ ${#cases[@]} -gt 0 ] || cases=(rate_friction=0.015 partial_drainage=5e-8 hertz_mindlin=1 fluid_drag=0.15 outside null)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 out=${OUT:-build/bench-loop}
 synth_n=${SYNTH_PARTICLES:-800}
@@ -78,7 +81,6 @@ for case in "${cases[@]}"; do
   if [ "$case" = outside ]; then
     for kv in $outside; do args+=(--set "$kv"); done
   elif [ "$case" = null ]; then
-    case_noise=0
     extra=(--null-draws "$null_draws")
   else
     args+=(--effect "$case")

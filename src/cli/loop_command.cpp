@@ -59,7 +59,7 @@ int run(const loop::LoopRequest& r, int rank) {
                 c.before_lo, c.before_hi, c.after, c.after_lo, c.after_hi, c.why.empty() ? "" : "  ", c.why.c_str());
   }
   if (r.null_draws > 0) {
-    std::printf("null draws (%ld, the lab's scatter on noise-free data, signatures reused):", r.null_draws);
+    std::printf("null draws (%ld, residuals from N(0, V), signatures redrawn):", r.null_draws);
     for (const auto& [k, n] : out.null_verdicts) std::printf(" %s %ld", k.c_str(), n);
     std::printf("; an effect added in %ld (Clopper-Pearson 95%% upper %.3f)\n",
                 out.null_verdicts.count("effect") ? out.null_verdicts.at("effect") : 0L, out.null_effect_upper);
@@ -103,8 +103,8 @@ void add_loop_command(CLI::App& app) {
   cmd->add_option("--margin", r->margin, "AICc margin")->check(CLI::Range(0.0, 20.0))->capture_default_str();
   cmd->add_option("--alpha", r->alpha, "family-wise level of the residual tests")->check(CLI::Range(1e-4, 0.5))->capture_default_str();
   cmd->add_option("--null-draws", r->null_draws,
-                  "take the measured set as noise-free data of the model without an effect (liq synth --noise 0) and "
-                  "judge this many draws of it with the lab's scatter added")
+                  "the null case by parametric bootstrap: judge this many residuals drawn from N(0, V) with the "
+                  "signatures redrawn from their noise")
       ->check(CLI::Range(0L, 1000000L));
   cmd->add_option("--null-seed", r->null_seed, "seed of the null draws")->check(CLI::Range(1L, 1000000000L))->capture_default_str();
   cmd->add_option("-o,--output", r->output, "loop HDF5 record; replicas in <output>.replicas/")->capture_default_str();

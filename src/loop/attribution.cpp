@@ -42,8 +42,10 @@ Gls gls(const Eigen::VectorXd& y, const Eigen::MatrixXd& X, const Eigen::MatrixX
 
 double two_sided_p(double z) { return 2.0 * gsl_cdf_ugaussian_Q(std::fabs(z)); }
 
-// The residual the model predicts with a candidate at magnitude m: e = r + S(m), under V plus
-// the signature's own measurement noise.
+// The residual the model predicts with a candidate at magnitude m: e = r + S(m) = ln N_with -
+// ln N_measured, under the same V as every other model (the run with the candidate has its own
+// packing noise, of the base's size, in place of the base's: adding the signature's variance to V
+// would count it twice and let chi2 fall wherever the signature is noisy).
 struct AtMagnitude {
   double m = 0, chi2 = kInf;
   Eigen::VectorXd after;
@@ -56,7 +58,6 @@ AtMagnitude evaluate(const Residuals& R, const Signature& s, double m) {
   Eigen::VectorXd S, varS;
   s.at(m, S, varS);
   out.V = R.V;
-  out.V.diagonal() += varS;
   out.after = R.r + S;
   const Eigen::LDLT<Eigen::MatrixXd> v(out.V);
   if (v.info() != Eigen::Success) return out;
@@ -76,6 +77,20 @@ double aicc(double chi2, int k, long n) {
   if (!std::isfinite(chi2)) return kInf;
   if (n - k - 1 <= 0) return kInf;
   return chi2 + 2.0 * k + 2.0 * k * (k + 1) / double(n - k - 1);
+}
+
+std::vector<double> holm_adjust(const std::vector<double>& p) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto i, auto j) { return p[i] < p[j]; });
+  std::vector<double> out(p.size());
+  const double m = double(p.size());
+  double running = 0;
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    running = std::max(running, std::min(1.0, (m - double(j)) * p[order[j]]));
+    out[order[j]] = running;
+  }
+  return out;
 }
 
 Diagnosis diagnose(const Residuals& R, const std::vector<Descriptor>& descriptors, double alpha, bool test_level) {
@@ -110,17 +125,13 @@ Diagnosis diagnose(const Residuals& R, const std::vector<Descriptor>& descriptor
     d.tests.push_back(t);
   }
   // Holm's step-down adjustment over the family.
-  std::vector<std::size_t> order(d.tests.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](auto i, auto j) { return d.tests[i].p < d.tests[j].p; });
-  const double m = double(d.tests.size());
-  double running = 0;
-  for (std::size_t j = 0; j < order.size(); ++j) {
-    auto& t = d.tests[order[j]];
-    running = std::max(running, std::min(1.0, (m - double(j)) * t.p));
-    t.p_holm = running;
-    t.rejected = t.p_holm < alpha;
-    d.significant = d.significant || t.rejected;
+  std::vector<double> p;
+  for (const auto& t : d.tests) p.push_back(t.p);
+  const std::vector<double> adjusted = holm_adjust(p);
+  for (std::size_t j = 0; j < d.tests.size(); ++j) {
+    d.tests[j].p_holm = adjusted[j];
+    d.tests[j].rejected = adjusted[j] < alpha;
+    d.significant = d.significant || d.tests[j].rejected;
   }
   return d;
 }
@@ -229,15 +240,16 @@ DiscrepancyFit fit_discrepancy(const Residuals& R, const std::vector<Descriptor>
   std::vector<const Descriptor*> vary;
   for (const auto& d : descriptors)
     if (d.varies()) vary.push_back(&d);
-  // The generic term is linear in every descriptor that varies, with a level: at most n - 2
-  // parameters (DESIGN.md section 6), so with more descriptors than that allows, the subset of
-  // the largest allowed size that scores best.
-  const int size = int(std::min<long>(long(vary.size()), std::max<long>(0, n - 3)));
+  // The generic term: a level and slopes in the varying descriptors, the subset (of any size,
+  // the level alone included) that scores best, with at most n - 2 parameters (DESIGN.md
+  // section 6). The level alone is what an error of a base parameter gives; a candidate must
+  // beat it too.
   DiscrepancyFit best;
   best.aicc = kInf;
   const std::size_t subsets = std::size_t(1) << vary.size();
   for (std::size_t mask = 0; mask < subsets; ++mask) {
-    if (__builtin_popcountll(mask) != size) continue;
+    const int size = __builtin_popcountll(mask);
+    if (1 + size > n - 2) continue;
     const int k = 1 + size;
     Eigen::MatrixXd X(n, k);
     X.col(0).setOnes();
@@ -291,21 +303,26 @@ Verdict attribute(const Residuals& R, const std::vector<Signature>& signatures,
   }
   const CandidateFit& best = v.candidates[order.front()];
   if (!(best.aicc <= v.discrepancy.aicc - margin)) {
-    unexplained("no candidate beats the generic discrepancy term by the margin (best " + best.name + ")");
+    unexplained("no candidate beats the generic term by the margin (best " + best.name + ")");
     return v;
   }
   if (!best.explains) {
     unexplained("the best candidate (" + best.name + ") leaves a significant residual");
     return v;
   }
+  if (best.at_bound && !(best.needed >= best.prior_lo && best.needed <= best.prior_hi)) {
+    unexplained("the best candidate (" + best.name + ") sits at its prior's bound and would need " +
+                std::to_string(best.needed) + ", outside it");
+    return v;
+  }
   v.names = {best.name};
   v.magnitude = best.magnitude;
   for (std::size_t j = 1; j < order.size(); ++j) {
     const auto& c = v.candidates[order[j]];
-    if (c.aicc < best.aicc + margin && c.explains) v.names.push_back(c.name);
+    if (c.aicc < best.aicc + margin) v.names.push_back(c.name);  // any rival within the margin
   }
   v.kind = v.names.size() > 1 ? "ambiguous" : "effect";
-  v.reason = v.kind == "effect" ? "beats every other candidate and the discrepancy term by the margin"
+  v.reason = v.kind == "effect" ? "beats every other candidate and the generic term by the margin"
                                 : "candidates within the margin of each other";
   return v;
 }

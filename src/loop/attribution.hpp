@@ -12,22 +12,23 @@
 //
 // Candidates: the model with a candidate at magnitude m predicts the residual r + S(m), with S
 // the signature, interpolated piecewise linearly in m through the null (S = 0) and the measured
-// magnitudes. No level is free: the base parameters are re-calibrated to the CU targets at every
-// magnitude (so no effect can win by redoing the calibration's job), and a level left over is
-// the generic term's, which a candidate must beat. m is fitted inside the measured range (which
-// spans the prior); a discrete alternative (Hertz-Mindlin against the linear law) has no
-// parameter. Score: AICc = chi2 + 2k + 2k(k+1)/(n-k-1). Reference: the generic discrepancy, a
-// level plus a slope in every varying descriptor (at most n-2 parameters: with more descriptors,
-// the best subset of the largest size allowed). A candidate wins against it by parsimony: one
-// bounded magnitude with a fixed shape that explains what the generic term needs a slope per
-// descriptor for.
+// magnitudes, and chi2 on the same V as every other model. No level is free: the base parameters
+// are re-calibrated to the CU targets at every magnitude (so no effect can win by redoing the
+// calibration's job), and a level left over is the generic term's, which a candidate must beat.
+// m is fitted inside the measured range (which spans the prior); a discrete alternative
+// (Hertz-Mindlin against the linear law) has no parameter. Score: AICc = chi2 + 2k +
+// 2k(k+1)/(n-k-1). Reference: the generic discrepancy, a level and slopes in the varying
+// descriptors, the best subset of any size (the level alone included), at most n-2 parameters.
+// A candidate beats it only with a shape no linear term of as few parameters gives as well: a
+// signature linear in one descriptor competes with a level and one slope (2 parameters against
+// its 1), which it beats by about 2.4 in AICc on average at n = 9 (the margin is 2).
 //
 // Verdict, margin 2 in AICc:
 //   none         the residual is not significant (nothing is added);
 //   effect       the best candidate beats the discrepancy term by the margin, beats every other
-//                candidate by it, and leaves no significant residual (level or slope);
-//   ambiguous    as effect, but another candidate that also leaves no significant residual is
-//                within the margin (both named);
+//                candidate by it, leaves no significant residual (level or slope), and is not
+//                held at a bound of its prior beyond which its fit would go;
+//   ambiguous    as effect, but another candidate is within the margin (both named);
 //   unexplained  otherwise: significant, and no in-prior magnitude of any candidate explains
 //                it better than the generic term (each candidate's needed magnitude, from its
 //                signature's slope extended beyond the prior, is reported against the prior).
@@ -64,6 +65,8 @@ struct Diagnosis {
 
 Diagnosis diagnose(const Residuals& residuals, const std::vector<Descriptor>& descriptors, double alpha = 0.05,
                    bool test_level = true);
+// Holm's step-down adjusted p-values, in the order given.
+std::vector<double> holm_adjust(const std::vector<double>& p);
 
 // A candidate's signature: measured on common packings at magnitudes other than its null.
 struct Signature {
@@ -98,7 +101,7 @@ CandidateFit fit_candidate(const Residuals& residuals, const Signature& signatur
                            const std::vector<Descriptor>& descriptors, double alpha = 0.05);
 
 struct DiscrepancyFit {
-  std::vector<std::string> terms;  // "level" and the descriptors
+  std::vector<std::string> terms;  // "level" and the descriptors of the best subset
   Eigen::VectorXd coefficients;
   double chi2 = 0, aicc = 0;
   int parameters = 0;

@@ -529,12 +529,22 @@ LoopOutcome run_loop(const LoopRequest& r, MPI_Comm comm) {
         for (std::size_t k = 0; k < cands.size(); ++k)
           if (cands[k].name == out.verdict.names.front()) winner = long(k), magnitude = out.verdict.magnitude;
       if (r.null_draws > 0) {
+        // The null case by parametric bootstrap: residuals drawn from N(0, V) (no effect, the
+        // residual's own covariance), signatures redrawn from N(S, their variance), each draw
+        // judged as the data were.
         std::mt19937_64 rng(std::uint64_t(r.null_seed) * 0x9E3779B97F4A7C15ull + 99);
         std::normal_distribution<double> g(0.0, 1.0);
+        const Eigen::LLT<Eigen::MatrixXd> L(R.V);
         for (long d = 0; d < r.null_draws; ++d) {
           Residuals Rd = R;
-          for (long i = 0; i < Rd.r.size(); ++i) Rd.r(i) -= out.conditions[std::size_t(used[std::size_t(i)])].sigma_ln * g(rng);
-          ++out.null_verdicts[attribute(Rd, sigs, desc, r.margin, r.alpha).kind];
+          Eigen::VectorXd z(R.r.size());
+          for (long i = 0; i < z.size(); ++i) z(i) = g(rng);
+          Rd.r = L.matrixL() * z;
+          std::vector<Signature> sd = sigs;
+          for (auto& s : sd)
+            for (std::size_t j = 0; j < s.change.size(); ++j)
+              for (long i = 0; i < s.change[j].size(); ++i) s.change[j](i) += std::sqrt(s.variance[j](i)) * g(rng);
+          ++out.null_verdicts[attribute(Rd, sd, desc, r.margin, r.alpha).kind];
         }
         const long x = out.null_verdicts.count("effect") ? out.null_verdicts["effect"] : 0;
         out.null_effect_upper = x >= r.null_draws ? 1.0 : gsl_cdf_beta_Pinv(0.975, double(x + 1), double(r.null_draws - x));

@@ -39,9 +39,9 @@ struct LoopRequest {
   double sensitivity_sigma = 0.5;       // the verdict again with this lab scatter
   double offset = 0, offset_sd = 0;     // model specimen -> lab specimen, ln N_L
   double margin = 2.0, alpha = 0.05;
-  // > 0: the measured set is taken as noise-free data of the model without any effect (`liq
-  // synth --noise 0` on other packings), and the verdict is drawn this many times again with the
-  // lab's scatter added to it (the signatures reused): the null case's false-alarm rate.
+  // > 0: the null case by parametric bootstrap, this many draws: residuals from N(0, V) (no
+  // effect), the measured signatures redrawn from N(S, their variance), each judged as the data
+  // were: the false-alarm rate of this loop's conditions, covariance and candidates.
   long null_draws = 0;
   long null_seed = 1;
   bool resume = false, quiet = false;

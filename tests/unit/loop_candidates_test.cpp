@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "io/config_reader.hpp"
 #include "loop/candidates.hpp"
@@ -76,18 +77,28 @@ lab::ReplicaResult replica(double N, bool liquefied, const std::string& status =
   return r;
 }
 
-TEST(LoopResiduals, EstimateIsTheLogMedianWithTheIntervalsWidth) {
+TEST(LoopResiduals, EstimateIsTheLogMedianAndItsSeCoversAtFewPackings) {
   const ConditionEstimate e =
       estimate_condition({replica(std::exp(0.0), true), replica(std::exp(1.0), true), replica(std::exp(2.0), true),
                           replica(0, false, "failed")});
   ASSERT_TRUE(e.ok) << e.why;
   EXPECT_EQ(e.failed, 1);
+  EXPECT_EQ(e.n, 4);
   EXPECT_NEAR(e.ln_N, 1.0, 1e-12);
-  // t interval of 0, 1, 2: half-width t_2 (0.975) x 1 / sqrt(3); se = half-width / 1.96.
-  const double half = stats::t_quantile(0.95, 2) / std::sqrt(3.0);
-  EXPECT_NEAR(e.hi - e.ln_N, half, 1e-9);
-  EXPECT_NEAR(e.se, half / stats::z_quantile(0.95), 1e-9);
   EXPECT_FALSE(estimate_condition({replica(3, true), replica(10, false)}).ok);  // one liquefied: no estimate
+  // What the se is for: +-1.96 se must cover the true log-median at its nominal rate even on 3
+  // packings (the naive sd / sqrt(n) covers ~77% at n = 3). 4000 samples of 3 from N(0.7, 1):
+  // within 3 binomial sd of 95%.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0.7, 1.0);
+  int hits = 0;
+  for (int k = 0; k < 4000; ++k) {
+    std::vector<lab::ReplicaResult> r;
+    for (int i = 0; i < 3; ++i) r.push_back(replica(std::exp(g(rng)), true));
+    const ConditionEstimate x = estimate_condition(r);
+    hits += std::fabs(x.ln_N - 0.7) <= stats::z_quantile(0.95) * x.se;
+  }
+  EXPECT_NEAR(hits / 4000.0, 0.95, 3 * std::sqrt(0.95 * 0.05 / 4000)) << hits;
 }
 
 TEST(LoopResiduals, PackingsCorrelateAndPairedChangesCancelThem) {
