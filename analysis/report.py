@@ -235,8 +235,8 @@ def loop_page(loop, outdir, source):
     figs = [("loop_conditions", "Per condition: measured N_L, the model before and after with their 95% intervals",
              fig_loop.conditions(loop, outdir))]
     progress("figure: candidates and signatures")
-    figs.append(("loop_candidates", "Each candidate's AICc against the generic term (a level and a slope per "
-                 "varying descriptor) and its signature at the prior's far end", fig_loop.candidates(loop, outdir)))
+    figs.append(("loop_candidates", "Each candidate's AICc against the generic term (a level and slopes in the "
+                 "varying descriptors, the best subset) and its signature at the prior's far end", fig_loop.candidates(loop, outdir)))
     progress("figure: residual against each descriptor")
     figs.append(("loop_residuals", "The residual against each descriptor that varies in the data, before and after",
                  fig_loop.residuals(loop, outdir)))

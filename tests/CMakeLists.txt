@@ -97,3 +97,16 @@ add_test(NAME integration/report_browser_test
                  --browser)
 set_tests_properties(integration/report_browser_test PROPERTIES LABELS integration FIXTURES_REQUIRED report_dir
                      SKIP_RETURN_CODE 77 TIMEOUT 300)
+# liq report on a loop file: a tiny real liq synth and liq loop (~30 s), the report's files, numbers
+# and marks, then its page in headless Chromium.
+add_test(NAME integration/report_loop_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/report_loop_test.py ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/test-report-loop)
+set_tests_properties(integration/report_loop_test PROPERTIES LABELS integration COST 60 TIMEOUT 600
+                     FIXTURES_REQUIRED quick_limits FIXTURES_SETUP report_loop_dir)
+add_test(NAME integration/report_loop_browser_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/report_check.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/test-report-loop/loop.h5 ${CMAKE_CURRENT_BINARY_DIR}/test-report-loop/report
+                 --browser)
+set_tests_properties(integration/report_loop_browser_test PROPERTIES LABELS integration
+                     FIXTURES_REQUIRED report_loop_dir SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -195,7 +195,10 @@ Residuals residuals_of(const std::vector<LoopCondition>& conds, const std::vecto
   R.V = estimate_covariance(sub);
   R.V.array() += r.offset_sd * r.offset_sd;
   for (long i = 0; i < n; ++i) {
-    const double s = std::isnan(lab_sigma_override) ? conds[std::size_t(used[i])].sigma_ln : lab_sigma_override;
+    // The sensitivity run replaces the default scatter only: a sigma the data give stays.
+    const auto& c = conds[std::size_t(used[i])];
+    const bool defaulted = c.sigma_source == "default 0.3" || c.sigma_source == "data set sigma_lnN";
+    const double s = std::isnan(lab_sigma_override) || !defaulted ? c.sigma_ln : lab_sigma_override;
     R.V(i, i) += s * s;
   }
   return R;

@@ -36,7 +36,7 @@ struct LoopRequest {
   long magnitudes = 3;                  // per candidate, other than the null
   long packings = 0;                    // per condition (0: the study's)
   double lab_sigma = std::numeric_limits<double>::quiet_NaN();  // overrides every sigma_ln
-  double sensitivity_sigma = 0.5;       // the verdict again with this lab scatter
+  double sensitivity_sigma = 0.5;       // the verdict again with this lab scatter where it was the default
   double offset = 0, offset_sd = 0;     // model specimen -> lab specimen, ln N_L
   double margin = 2.0, alpha = 0.05;
   // > 0: the null case by parametric bootstrap, this many draws: residuals from N(0, V) (no
