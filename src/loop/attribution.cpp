@@ -47,18 +47,28 @@ double two_sided_p(double z) { return 2.0 * gsl_cdf_ugaussian_Q(std::fabs(z)); }
 // packing noise, of the base's size, in place of the base's: adding the signature's variance to V
 // would count it twice and let chi2 fall wherever the signature is noisy).
 struct AtMagnitude {
-  double m = 0, chi2 = kInf;
+  double m = 0, a = 0, chi2 = kInf;
   Eigen::VectorXd after;
   Eigen::MatrixXd V;
 };
 
-AtMagnitude evaluate(const Residuals& R, const Signature& s, double m) {
+// With a free level (no re-calibration of the base) the level a is fitted too, in closed form:
+// e = r + S(m) - a.
+AtMagnitude evaluate(const Residuals& R, const Signature& s, double m, bool free_level) {
   AtMagnitude out;
   out.m = m;
   Eigen::VectorXd S, varS;
   s.at(m, S, varS);
   out.V = R.V;
   out.after = R.r + S;
+  if (free_level) {
+    const Gls g = gls(out.after, Eigen::MatrixXd::Ones(out.after.size(), 1), out.V);
+    if (!g.ok) return out;
+    out.a = g.beta(0);
+    out.after.array() -= out.a;
+    out.chi2 = g.chi2;
+    return out;
+  }
   const Eigen::LDLT<Eigen::MatrixXd> v(out.V);
   if (v.info() != Eigen::Success) return out;
   out.chi2 = out.after.dot(v.solve(out.after));
@@ -178,7 +188,7 @@ double Signature::highest() const {
 }
 
 CandidateFit fit_candidate(const Residuals& R, const Signature& s, const std::vector<Descriptor>& descriptors,
-                           double alpha) {
+                           double alpha, bool free_level) {
   CandidateFit f;
   f.name = s.name;
   f.prior_lo = s.prior_lo;
@@ -186,8 +196,8 @@ CandidateFit fit_candidate(const Residuals& R, const Signature& s, const std::ve
   const long n = R.r.size();
   AtMagnitude best;
   if (s.discrete) {
-    best = evaluate(R, s, s.magnitudes.empty() ? s.null_value : s.magnitudes.front());
-    f.parameters = 0;
+    best = evaluate(R, s, s.magnitudes.empty() ? s.null_value : s.magnitudes.front(), free_level);
+    f.parameters = free_level ? 1 : 0;
   } else {
     // A grid over the measured range, then golden-section refinement about its best point
     // (chi2 is piecewise smooth in m: the signature is interpolated linearly).
@@ -195,28 +205,29 @@ CandidateFit fit_candidate(const Residuals& R, const Signature& s, const std::ve
     const int grid = 400;
     int kbest = 0;
     for (int k = 0; k <= grid; ++k) {
-      const AtMagnitude a = evaluate(R, s, lo + (hi - lo) * k / grid);
+      const AtMagnitude a = evaluate(R, s, lo + (hi - lo) * k / grid, free_level);
       if (a.chi2 < best.chi2) best = a, kbest = k;
     }
     double a0 = lo + (hi - lo) * std::max(0, kbest - 1) / grid, b0 = lo + (hi - lo) * std::min(grid, kbest + 1) / grid;
     const double phi = 0.5 * (std::sqrt(5.0) - 1);
     for (int it = 0; it < 60 && b0 - a0 > 1e-12 * std::max(1.0, std::fabs(hi - lo)); ++it) {
       const double x1 = b0 - phi * (b0 - a0), x2 = a0 + phi * (b0 - a0);
-      const AtMagnitude e1 = evaluate(R, s, x1), e2 = evaluate(R, s, x2);
+      const AtMagnitude e1 = evaluate(R, s, x1, free_level), e2 = evaluate(R, s, x2, free_level);
       if (e1.chi2 < best.chi2) best = e1;
       if (e2.chi2 < best.chi2) best = e2;
       if (e1.chi2 < e2.chi2) b0 = x2; else a0 = x1;
     }
-    f.parameters = 1;
+    f.parameters = free_level ? 2 : 1;
     const double tol = 1e-6 * (hi - lo);
     f.at_bound = (std::fabs(best.m - lo) < tol && lo != s.null_value) || (std::fabs(best.m - hi) < tol && hi != s.null_value);
   }
   f.magnitude = best.m;
+  f.offset = best.a;
   f.chi2 = best.chi2;
   f.aicc = aicc(best.chi2, f.parameters, n);
   f.after = best.after;
   if (best.after.size() == n) {
-    f.diagnosis = diagnose(Residuals{best.after, best.V}, descriptors, alpha, true);
+    f.diagnosis = diagnose(Residuals{best.after, best.V}, descriptors, alpha, !free_level);
     f.explains = !f.diagnosis.significant;
   }
   // The magnitude the signature's slope would need without bounds (its farthest measured point).
@@ -227,7 +238,10 @@ CandidateFit fit_candidate(const Residuals& R, const Signature& s, const std::ve
       if (std::fabs(s.magnitudes[j] - s.null_value) > std::fabs(s.magnitudes[far] - s.null_value)) far = j;
     const double dm = s.magnitudes[far] - s.null_value;
     const Eigen::VectorXd g = s.change[far] / dm;
-    const Gls fit = gls(-R.r, Eigen::MatrixXd(g), R.V);
+    Eigen::MatrixXd X(n, free_level ? 2 : 1);
+    X.col(0) = g;
+    if (free_level) X.col(1).setConstant(-1.0);
+    const Gls fit = gls(-R.r, X, R.V);
     if (fit.ok) f.needed = s.null_value + fit.beta(0);
   } else if (s.discrete) {
     f.needed = f.magnitude;
@@ -275,11 +289,11 @@ DiscrepancyFit fit_discrepancy(const Residuals& R, const std::vector<Descriptor>
 }
 
 Verdict attribute(const Residuals& R, const std::vector<Signature>& signatures,
-                  const std::vector<Descriptor>& descriptors, double margin, double alpha) {
+                  const std::vector<Descriptor>& descriptors, double margin, double alpha, bool free_level) {
   Verdict v;
   v.diagnosis = diagnose(R, descriptors, alpha, true);
   v.discrepancy = fit_discrepancy(R, descriptors);
-  for (const auto& s : signatures) v.candidates.push_back(fit_candidate(R, s, descriptors, alpha));
+  for (const auto& s : signatures) v.candidates.push_back(fit_candidate(R, s, descriptors, alpha, free_level));
   if (!v.diagnosis.significant) {
     v.kind = "none";
     v.reason = "no residual pattern is significant (Holm, alpha " + std::to_string(alpha).substr(0, 4) + ")";

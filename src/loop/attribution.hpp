@@ -23,6 +23,13 @@
 // signature linear in one descriptor competes with a level and one slope (2 parameters against
 // its 1), which it beats by about 2.4 in AICc on average at n = 9 (the margin is 2).
 //
+// Without a re-calibrated base (free_level, what the loop runs today: there is no calibrated
+// material), a level left in the residual may be the base's error (its parameters, its size), and
+// a candidate whose signature is nearly a level (Hertz-Mindlin, compressibility) would fit it: so
+// every candidate gets a free level (one parameter more), and is judged by the shape it gives the
+// residual; a signature linear in one descriptor then ties the generic level-and-slope term and
+// cannot win. That is the price of judging without the calibration.
+//
 // Verdict, margin 2 in AICc:
 //   none         the residual is not significant (nothing is added);
 //   effect       the best candidate beats the discrepancy term by the margin, beats every other
@@ -87,18 +94,19 @@ struct Signature {
 struct CandidateFit {
   std::string name;
   double magnitude = 0;
+  double offset = 0;        // the fitted level, with a free level (else 0)
   double chi2 = 0, aicc = 0;
   int parameters = 0;
   bool explains = false;    // no significant residual after (level or slope)
   bool at_bound = false;    // the fit sits at an end of the measured range
   double needed = 0;        // the magnitude a fit of the signature's slope without bounds needs
   double prior_lo = 0, prior_hi = 0;
-  Eigen::VectorXd after;    // the residual it predicts after: r + S(m)
+  Eigen::VectorXd after;    // the residual it predicts after: r + S(m) (- the level, when free)
   Diagnosis diagnosis;      // of `after`
 };
 
 CandidateFit fit_candidate(const Residuals& residuals, const Signature& signature,
-                           const std::vector<Descriptor>& descriptors, double alpha = 0.05);
+                           const std::vector<Descriptor>& descriptors, double alpha = 0.05, bool free_level = false);
 
 struct DiscrepancyFit {
   std::vector<std::string> terms;  // "level" and the descriptors of the best subset
@@ -120,7 +128,8 @@ struct Verdict {
 };
 
 Verdict attribute(const Residuals& residuals, const std::vector<Signature>& signatures,
-                  const std::vector<Descriptor>& descriptors, double margin = 2.0, double alpha = 0.05);
+                  const std::vector<Descriptor>& descriptors, double margin = 2.0, double alpha = 0.05,
+                  bool free_level = false);
 
 double aicc(double chi2, int parameters, long conditions);
 

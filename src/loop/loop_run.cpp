@@ -525,9 +525,10 @@ LoopOutcome run_loop(const LoopRequest& r, MPI_Comm comm) {
         if (!s.magnitudes.empty()) sigs.push_back(s);
         runs.push_back(cr);
       }
-      out.verdict = attribute(R, sigs, desc, r.margin, r.alpha);
+      const bool free_level = true;  // no re-calibration yet: a level is the base's as much as an effect's
+      out.verdict = attribute(R, sigs, desc, r.margin, r.alpha, free_level);
       out.sensitivity = attribute(residuals_of(out.conditions, base, used, r, r.sensitivity_sigma), sigs, desc,
-                                  r.margin, r.alpha);
+                                  r.margin, r.alpha, free_level);
       if (out.verdict.kind == "effect")
         for (std::size_t k = 0; k < cands.size(); ++k)
           if (cands[k].name == out.verdict.names.front()) winner = long(k), magnitude = out.verdict.magnitude;
@@ -547,7 +548,7 @@ LoopOutcome run_loop(const LoopRequest& r, MPI_Comm comm) {
           for (auto& s : sd)
             for (std::size_t j = 0; j < s.change.size(); ++j)
               for (long i = 0; i < s.change[j].size(); ++i) s.change[j](i) += std::sqrt(s.variance[j](i)) * g(rng);
-          ++out.null_verdicts[attribute(Rd, sd, desc, r.margin, r.alpha).kind];
+          ++out.null_verdicts[attribute(Rd, sd, desc, r.margin, r.alpha, free_level).kind];
         }
         const long x = out.null_verdicts.count("effect") ? out.null_verdicts["effect"] : 0;
         out.null_effect_upper = x >= r.null_draws ? 1.0 : gsl_cdf_beta_Pinv(0.975, double(x + 1), double(r.null_draws - x));
@@ -562,10 +563,10 @@ LoopOutcome run_loop(const LoopRequest& r, MPI_Comm comm) {
           if (g.name == cands[std::size_t(winner)].name) s = &g;
         Eigen::VectorXd pred(R.r.size());
         for (long i = 0; i < R.r.size(); ++i) {
-          const CandidateFit f = fit_candidate(subset(R, i), subset(*s, i), subset(desc, i), r.alpha);
+          const CandidateFit f = fit_candidate(subset(R, i), subset(*s, i), subset(desc, i), r.alpha, free_level);
           Eigen::VectorXd S, V;
           s->at(f.magnitude, S, V);
-          pred(i) = R.r(i) + S(i);
+          pred(i) = R.r(i) + S(i) - f.offset;
         }
         out.loco_rmse = rmse(pred);
       }

@@ -104,12 +104,14 @@ struct Tally {
   int magnitude_n = 0;
 };
 
-Tally run_case(const Eigen::VectorXd& truth_change, int draws, unsigned seed, const std::string& truth = "") {
+Tally run_case(const Eigen::VectorXd& truth_change, int draws, unsigned seed, const std::string& truth = "",
+               bool free_level = false) {
   std::mt19937_64 rng(seed);
   Tally t;
   for (int d = 0; d < draws; ++d) {
     const auto sigs = measured_signatures(rng);
-    const Verdict v = attribute(Residuals{residual(truth_change, rng), covariance()}, sigs, descriptors());
+    const Verdict v = attribute(Residuals{residual(truth_change, rng), covariance()}, sigs, descriptors(), 2.0, 0.05,
+                                free_level);
     ++t.kinds[v.kind];
     ++t.draws;
     if (v.kind == "effect" || v.kind == "ambiguous")
@@ -270,6 +272,39 @@ TEST(LoopAttribution, ALevelShiftAloneIsNotAnEffect) {
     const int effect = t.kinds.count("effect") ? t.kinds.at("effect") : 0;
     EXPECT_LE(effect, int(0.05 * t.draws)) << "shift " << shift << ": " << effect;
   }
+}
+
+TEST(LoopAttribution, WithoutRecalibrationALevelIsNeverAnEffectAndShapesStillAre) {
+  // What the loop runs today (no calibrated material): every candidate with a free level. A level
+  // error of the base (+-0.62, Hertz-Mindlin's own near-uniform shift in bench/loop; -0.8,
+  // compressibility's) is never an effect; data made with Hertz-Mindlin (whose CSR slope no
+  // level gives) are still named in >= half the draws; noise-only data add an effect in <= 10%
+  // (Clopper-Pearson upper <= 12%); a wrong candidate is named in <= 5%.
+  for (double level : {0.62, -0.62, -0.8}) {
+    const Eigen::VectorXd shift = Eigen::VectorXd::Constant(kN, level);
+    const Tally t = run_case(shift, 200, 61, "", true);
+    const int effect = t.kinds.count("effect") ? t.kinds.at("effect") : 0;
+    EXPECT_LE(effect, int(0.05 * t.draws)) << "level " << shift(0) << ": " << effect;
+  }
+  const Tally null = run_case(Eigen::VectorXd::Zero(kN), 500, 62, "", true);
+  const int added = null.kinds.count("effect") ? null.kinds.at("effect") : 0;
+  EXPECT_LE(clopper_pearson_upper(added, null.draws), 0.12) << added;
+  for (const auto& [name, m] : std::vector<std::pair<std::string, double>>{
+           {"hertz_mindlin", 1.0}, {"partial_drainage", 5e-9}, {"rate_friction", 0.015}}) {
+    const Tally t = run_case(shape(name, m), 200, 63, name, true);
+    for (const auto& [k, n] : t.kinds) std::printf("free level, %s data: %s %d\n", name.c_str(), k.c_str(), n);
+    const int hit = t.named.count(name) ? t.named.at(name) : 0;
+    if (name == "hertz_mindlin") {
+      EXPECT_GE(hit, t.draws / 2) << name;
+    }
+    for (const auto& [n, k] : t.named) {
+      const bool pair = (name == "rate_friction" && n == "fluid_drag");
+      if (n != name && !pair) {
+        EXPECT_LE(k, int(0.05 * t.draws)) << name << " data named " << n;
+      }
+    }
+  }
+  std::printf("free level, noise-only data: effect %d of %d\n", added, null.draws);
 }
 
 TEST(LoopAttribution, HolmAdjustmentAndAiccAreTheTextbookOnes) {
