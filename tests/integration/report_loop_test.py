@@ -1,8 +1,9 @@
 """`liq report` on a loop file (issue 17, acceptance 1, the loop figures): a small real loop, made
 as bench/loop makes its proof but tiny (liq synth on 3 conditions of 2 packings each, then liq
 loop with one candidate at one magnitude, 3-cycle limits, the quick replica looser than its
-default, Dr 0.25, so that every packing builds pore pressure and liquefies within the limit), then the report: its files, every table number against the loop file
-(tests/support/report_check.py), each figure's marks, and a progress line while it renders.
+default, Dr 0.25, so that every packing builds pore pressure and liquefies within the limit), the loop resumed (it redoes no finished replica), then the report: its files,
+every table number against the loop file (tests/support/report_check.py), each figure's marks,
+and a progress line while it renders.
 
     /usr/bin/python3 report_loop_test.py BINARY_DIR OUT_DIR"""
 import os
@@ -57,6 +58,19 @@ def main(binary_dir, out_dir):
             return 1
     last = r.stdout.strip().splitlines()[-1]
     failures = []
+    # Resumed, the loop redoes no finished replica: every run of it reuses the store's.
+    r = subprocess.run(steps[1] + ["--resume"], env=env, capture_output=True, text=True)
+    if r.returncode != 0 or r.stdout.strip().splitlines()[-1] != last:
+        failures.append(f"the resumed loop ended {r.returncode} with {r.stdout.strip().splitlines()[-1:]!r}")
+    import glob
+    import h5py
+    runs = sorted(glob.glob(os.path.join(out_dir, "loop.runs", "*.h5")))
+    if len(runs) < 2:
+        failures.append(f"the loop wrote {len(runs)} run files (base and a signature at least)")
+    for p in runs:
+        with h5py.File(p, "r") as f:
+            if int(f["run"].attrs["replicas_computed"]) != 0:
+                failures.append(f"the resumed loop computed {int(f['run'].attrs['replicas_computed'])} replicas in {p}")
     if not last.startswith("effect=") or "rmse_log_before=" not in last or "loco_rmse_log=" not in last:
         failures.append(f"liq loop's last line is {last!r}")
     report = os.path.join(out_dir, "report")
