@@ -191,6 +191,7 @@ CandidateFit fit_candidate(const Residuals& R, const Signature& s, const std::ve
                            double alpha, bool free_level) {
   CandidateFit f;
   f.name = s.name;
+  f.discrete = s.discrete;
   f.prior_lo = s.prior_lo;
   f.prior_hi = s.prior_hi;
   const long n = R.r.size();
@@ -305,10 +306,16 @@ Verdict attribute(const Residuals& R, const std::vector<Signature>& signatures,
   auto unexplained = [&](const std::string& why) {
     v.kind = "unexplained";
     v.reason = why;
-    if (!order.empty()) {
-      const auto& b = v.candidates[order.front()];
+    // The magnitude a fit would need: that of the best-scoring candidate with a magnitude (a
+    // discrete one has none to extend), to set against its prior.
+    for (std::size_t j : order) {
+      const auto& b = v.candidates[j];
+      if (b.discrete || std::isnan(b.needed)) continue;
       v.names = {b.name};
       v.magnitude = b.needed;
+      v.reason += "; " + b.name + " would need " + std::to_string(b.needed) + " (prior " + std::to_string(b.prior_lo) +
+                  " to " + std::to_string(b.prior_hi) + ")";
+      break;
     }
   };
   if (order.empty()) {

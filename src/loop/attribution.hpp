@@ -97,6 +97,7 @@ struct CandidateFit {
   double offset = 0;        // the fitted level, with a free level (else 0)
   double chi2 = 0, aicc = 0;
   int parameters = 0;
+  bool discrete = false;    // on or off: no magnitude to fit or extend
   bool explains = false;    // no significant residual after (level or slope)
   bool at_bound = false;    // the fit sits at an end of the measured range
   double needed = 0;        // the magnitude a fit of the signature's slope without bounds needs

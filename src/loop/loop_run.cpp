@@ -614,7 +614,8 @@ LoopOutcome run_loop(const LoopRequest& r, MPI_Comm comm) {
       char b[512];
       const std::string kind = out.verdict.kind == "effect" ? out.verdict.names.front() : out.verdict.kind;
       std::snprintf(b, sizeof b, "effect=%s magnitude=%.6g rmse_log_before=%.4f rmse_log_after=%.4f loco_rmse_log=%.4f",
-                    kind.c_str(), winner >= 0 ? magnitude : 0.0, out.rmse_before, out.rmse_after, out.loco_rmse);
+                    kind.c_str(), winner >= 0 ? magnitude : out.verdict.kind == "unexplained" ? out.verdict.magnitude : 0.0,
+                    out.rmse_before, out.rmse_after, out.loco_rmse);
       out.last_line = b;
       try {
         write_record(r, out, R, runs, used);
