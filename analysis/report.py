@@ -246,12 +246,16 @@ def loop_page(loop, outdir, source):
         ci = lambda key: (p.num(f"/conditions/model_{key}", i, c[f"model_{key}"][i]) + " [" +  # noqa: E731
                           p.num(f"/conditions/{key}_lo95", i, c[f"{key}_lo95"][i]) + ", " +
                           p.num(f"/conditions/{key}_hi95", i, c[f"{key}_hi95"][i]) + "]")
-        rows.append([html.escape(c["id"][i]), p.num("/conditions/N_measured", i, c["N_measured"][i]),
-                     p.num("/conditions/sigma_ln", i, c["sigma_ln"][i]), ci("before"), ci("after"),
+        sw = f'<span class="swatch" style="background:{_hex(style.colour(i, len(c["id"])))}"></span>'
+        rows.append([sw + html.escape(c["id"][i]), p.num("/conditions/CSR", i, c["CSR"][i]),
+                     p.num("/conditions/ln_f", i, c["ln_f"][i]),
+                     p.num("/conditions/N_measured", i, c["N_measured"][i]),
+                     p.num("/conditions/sigma_ln", i, c["sigma_ln"][i]) + " (" + html.escape(c["sigma_source"][i]) + ")",
+                     ci("before"), ci("after"),
                      p.num("/conditions/residual_before", i, c["residual_before"][i]),
                      p.num("/conditions/residual_after", i, c["residual_after"][i]),
                      html.escape(c["why"][i]) or "compared"])
-    cond = table(["test", "measured N_L (cycles)", "lab sigma of ln N_L", "model before [95%] (cycles)",
+    cond = table(["test", "CSR", "ln f (f in Hz)", "measured N_L (cycles)", "lab sigma of ln N_L", "model before [95%] (cycles)",
                   "model after [95%] (cycles)", "residual before (ln)", "residual after (ln)", "status"], rows)
     d = loop.diagnosis
     rows = [[html.escape(d["name"][k]), p.num("/diagnosis/estimate", k, d["estimate"][k]),
@@ -260,7 +264,9 @@ def loop_page(loop, outdir, source):
              "significant" if d["rejected"][k] else "-"] for k in range(len(d.get("name", [])))]
     diag = table(["test", "estimate", "se", "z", "p", "Holm p", "at alpha"], rows)
     k = loop.candidates
-    rows = [[html.escape(k["name"][j]), p.num("/candidates/magnitude", j, k["magnitude"][j]),
+    unit = lambda name: html.escape(str(loop.signatures.get(name, {}).get("magnitude_unit", "")))  # noqa: E731
+    rows = [[html.escape(k["name"][j]) + " <small>" + unit(k["name"][j]) + "</small>",
+             p.num("/candidates/magnitude", j, k["magnitude"][j]) + (" (at a bound)" if k["at_bound"][j] else ""),
              p.num("/candidates/prior_lo", j, k["prior_lo"][j]) + " to " +
              p.num("/candidates/prior_hi", j, k["prior_hi"][j]),
              p.num("/candidates/chi2", j, k["chi2"][j]), p.num("/candidates/aicc", j, k["aicc"][j]),
@@ -274,7 +280,8 @@ def loop_page(loop, outdir, source):
               ["last line", f"<code>{html.escape(str(a.get('last_line', '')))}</code>"],
               ["generic term", f"{html.escape(', '.join(loop.discrepancy.get('terms', [])))}: AICc "
                f"{fmt(float(loop.discrepancy.get('aicc', float('nan'))))}"],
-              ["with the lab's sigma at " + fmt(float(loop.sensitivity.get("sigma_lnN", float("nan")))),
+              ["with the default lab sigma at " + fmt(float(loop.sensitivity.get("sigma_lnN", float("nan")))) +
+               " (where the data set's default applied; a sigma an outcome gives stays)",
                html.escape(str(loop.sensitivity.get("verdict", "-"))) + " " +
                html.escape(str(loop.sensitivity.get("names", "")))],
               ["re-calibrated at each magnitude", "yes" if int(a.get("recalibrated", 0)) else

@@ -30,6 +30,7 @@ HEADERS = {
     "change of ln N_L [95% CI]": "change_lnN", "condition": "condition", "packing": "packing",
     "N_L (cycles)": "N_L", "peak r_u": "ru_peak",
     # a loop file's page
+    "ln f (f in Hz)": "ln_f",
     "measured N_L (cycles)": "N_measured", "lab sigma of ln N_L": "sigma_ln",
     "model before [95%] (cycles)": "model_before|before", "model after [95%] (cycles)": "model_after|after",
     "residual before (ln)": "residual_before", "residual after (ln)": "residual_after", "estimate": "estimate",
