@@ -278,23 +278,26 @@ def loop_page(loop, outdir, source):
     status = [["verdict", f"<b>{html.escape(str(a.get('verdict', '')))}</b>" + (f" ({names})" if names else "") +
                f": {html.escape(str(a.get('reason', '')))}"],
               ["last line", f"<code>{html.escape(str(a.get('last_line', '')))}</code>"],
-              ["generic term", f"{html.escape(', '.join(loop.discrepancy.get('terms', [])))}: AICc "
-               f"{fmt(float(loop.discrepancy.get('aicc', float('nan'))))}"],
-              ["with the default lab sigma at " + fmt(float(loop.sensitivity.get("sigma_lnN", float("nan")))) +
+              ["generic term", f"{html.escape(', '.join(loop.discrepancy.get('terms', [])))}: AICc " +
+               p.num("/discrepancy@aicc", 0, loop.discrepancy.get("aicc", float("nan")))],
+              ["with the default lab sigma at " + p.num("/sensitivity@sigma_lnN", 0,
+                                                       loop.sensitivity.get("sigma_lnN", float("nan"))) +
                " (where the data set's default applied; a sigma an outcome gives stays)",
                html.escape(str(loop.sensitivity.get("verdict", "-"))) + " " +
                html.escape(str(loop.sensitivity.get("names", "")))],
               ["re-calibrated at each magnitude", "yes" if int(a.get("recalibrated", 0)) else
                "no (no calibrated material yet): signatures measured on the base as it is"],
               ["calibration uncertainty", html.escape(str(a.get("calibration_uncertainty", "")))],
-              ["specimen offset", f"{fmt(float(a.get('offset', 0)))} +- {fmt(float(a.get('offset_sd', 0)))} (ln N_L)"],
+              ["specimen offset", p.num("/@offset", 0, a.get("offset", 0)) + " +- " +
+               p.num("/@offset_sd", 0, a.get("offset_sd", 0)) + " (ln N_L)"],
               ["command", f"<code>{html.escape(str(a.get('command', '')))}</code>"],
               ["code", f"liq {html.escape(str(a.get('code_version', '?')))}"]]
     if loop.null_draws:
         nd = loop.null_draws
-        status.append(["null draws", f"{int(nd['draws'])} draws: effect {int(nd['effect'])}, ambiguous "
-                       f"{int(nd['ambiguous'])}, unexplained {int(nd['unexplained'])}, none {int(nd['none'])}; "
-                       f"Clopper-Pearson 95% upper bound of an effect {fmt(float(nd['effect_upper95']))}"])
+        n = lambda k: p.num(f"/null_draws@{k}", 0, nd[k])  # noqa: E731
+        status.append(["null draws", f"{n('draws')} draws: effect {n('effect')}, ambiguous {n('ambiguous')}, "
+                       f"unexplained {n('unexplained')}, none {n('none')}; Clopper-Pearson 95% upper bound of an "
+                       f"effect {n('effect_upper95')}"])
     out = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>liq report: loop</title>"
            f"<style>{CSS}</style></head><body>",
            f"<header><h1>liq report: loop</h1><p>{html.escape(os.path.abspath(source))}</p></header><main>",

@@ -1,7 +1,7 @@
 """Checks of a `liq report` directory against the study (or loop) file it was made from, independent of
 analysis/ (plain h5py and html.parser): every file the page references exists and is not empty,
 and every number in its tables equals the dataset and row it names (data-h5, data-row, times
-data-scale) at the precision printed, under the header of that dataset and in its row; every
+data-scale; GROUP@NAME for an attribute) at the precision printed, under the header of that dataset and in its row; every
 replica, fitted curve and effect has its mark in the figures (their SVG ids). Then, where Chromium can run, the page as a browser
 renders it: every image loaded (naturalWidth > 0) and no console error.
 
@@ -118,6 +118,12 @@ def check_numbers(study, page):
     failures = []
     with h5py.File(study, "r") as f:
         for path, row, scale, text, header, table, tr in page.numbers:
+            if "@" in path:  # an attribute (a key-value table: no column header, no row to match)
+                group, name = path.split("@", 1)
+                value = float(f[group or "/"].attrs[name]) * scale
+                if not printed_equal(text, value):
+                    failures.append(f"{path} = {value!r} printed as {text!r}")
+                continue
             v = f[path][()][row]
             value = float(v) * scale
             if not printed_equal(text, value):
