@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
 # The seed paper's calibration (issue 14, items 4-5): `liq calibrate` fits the contact modulus
 # E_c and the sliding friction mu to Table 3's lab CU test (peak q 285 kPa, initial modulus
-# 98 MPa, at the lab's state: Dr 0.3, 100 kPa) on the packings of ensembles/calibration_cu.yaml,
-# then runs the solution as shipped at a second, larger periodic size (--check-particles) and
-# prints each target's ratio between the sizes. Priors: E_c 0.2-1.2 GPa; mu 0.3-1.0 (Table 4's
-# 0.5 inside; the text's 1.7 outside: at E_c 4.5e8 mu 0.6 already doubles the mean peak q of mu
-# 0.5, README); no rolling resistance (the paper's model has none). The fit is a response surface
-# (--method surface): E_c prepares new packings at every trial point, so the model is not smooth
-# in it (0.03% apart: 333 and 291 kPa) and the trust-region fit of the first attempt could not
-# converge (README); the surface runs a 3x3 design of E_c 3.5e8-8.5e8 and mu 0.375-0.725 (half-span
-# 0.25 prior widths about the start), fits ln peak q and ln E_i as planes, solves them for the
-# targets and checks the solution with one more ensemble. `--method lm --step-fraction 0.2` runs
-# the first attempt again (steps of 20% of each prior width: at 5% E_c's change of the initial
-# modulus, ~6%, is below the packings' noise).
+# 98 MPa, at 100 kPa) on the packings of ensembles/calibration_cu.yaml, then runs the solution
+# as shipped at a second, larger periodic size (--check-particles) and prints each target's
+# ratio between the sizes. The DEM specimen stands for the lab's Dr 0.3 at DEM Dr 0.6
+# (--dem-relative-density): at DEM Dr 0.3-0.5 the packings split between flow (peak q 5-30 kPa)
+# and strong dilation (0.8-2 MPa), so an ensemble mean of peak q has a se of 30-60% and no fit
+# can place it within 10% (README); at Dr 0.6 every packing dilates moderately (peak q cv ~0.4,
+# initial modulus cv ~0.1). Priors: E_c 0.1-0.6 GPa; mu 0.15-0.6 (Table 4's 0.5 inside; the
+# text's 1.7 outside); no rolling resistance (the paper's model has none, and at a fixed Dr it
+# loosens the packing: README). The fit is a response surface (--method surface): E_c prepares
+# new packings at every trial point, so the model is not smooth in it; the surface runs a 3x3
+# design about the start with a half-span of 0.15 prior widths (ln peak q is concave in mu over
+# wider spans), fits ln peak q and ln E_i as planes, solves them for the targets and checks the
+# solution with one more ensemble.
 # Usage: bash bench/calibration/seed_paper.sh [packings] [check particles] [install] [calibrate options ...]
 # defaults: 8 packings, check at 2000 spheres; `install` copies the calibrated material to
 # configs/materials/silty_sand_calibrated.yaml (the full run only). Later arguments go to liq
@@ -36,7 +37,8 @@ start=$(date +%s)
 rc=0
 mpirun -np 2 --oversubscribe build/liq calibrate --measured configs/measured/seed_paper.yaml \
   --study "$out/study.yaml" \
-  --free material.contact.normal.E_c=2e8:1.2e9:6e8 --free material.contact.tangential.mu=0.3:1.0:0.55 --method surface \
+  --dem-relative-density 0.6 --free material.contact.normal.E_c=1e8:6e8:3e8 \
+  --free material.contact.tangential.mu=0.15:0.6:0.32 --method surface --surface-span 0.15 \
   --check-particles "$check" --resume "$@" -o "$out/cal.h5" || rc=$?
 echo "== liq calibrate: exit $rc after $(( $(date +%s) - start )) s ($packings packings, check at $check spheres)"
 case $rc in

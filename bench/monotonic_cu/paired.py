@@ -101,12 +101,12 @@ def main():
             line += f"; corr(Dr, ln peak q) {rho:+.2f}, 95% CI [{lo:+.2f}, {hi:+.2f}]"
         print(line)
     for a, b in zip(order, order[1:]):
+        both = [p for p in packs if (a, p) in y and (b, p) in y]
+        differ = [p for p in both if y[(a, p)]["packing_digest"] != y[(b, p)]["packing_digest"]]
+        if differ:
+            print(f"  {key} {levels[a]:g} and {levels[b]:g} sheared different packings in {len(differ)} of "
+                  f"{len(both)} pairs (the key changes the preparation): the pairs carry packing noise")
         for (name,) in OUTCOMES:
-            both = [p for p in packs if (a, p) in y and (b, p) in y]
-            for p in both:
-                if y[(a, p)]["packing_digest"] != y[(b, p)]["packing_digest"]:
-                    print(f"  packing {p}: {key} {levels[a]:g} and {levels[b]:g} sheared different packings "
-                          "(the key changes the preparation): the pairs carry packing noise")
             d = [math.log(y[(b, p)][name] / y[(a, p)][name]) for p in both]
             if len(d) < 3:
                 print(f"  {name} {levels[a]:g} -> {levels[b]:g}: {len(d)} pairs, undecided")

@@ -137,6 +137,8 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--default-cv", r.default_cv, "a target's sd / value where the data set gives none")
       ->check(CLI::Range(1e-3, 1.0))
       ->capture_default_str();
+  cmd->add_option("--dem-relative-density", r.dem_relative_density,
+                  "the DEM specimen's Dr that stands for the lab's, in (0, 1) [the lab's Dr]");
   cmd->add_option("--step-fraction", o->step_fraction, "finite-difference step in prior widths (>= 0.05)")
       ->check(CLI::Range(0.05, 0.25))
       ->capture_default_str();
@@ -183,6 +185,10 @@ void add_calibrate_command(CLI::App& app) {
     for (const auto& s : r.fixed) r.command_line += " --set " + s;
     for (const auto& t : r.targets) r.command_line += " --target " + t;
     if (!r.test.empty()) r.command_line += " --test " + r.test;
+    if (r.dem_relative_density >= 0) {
+      std::snprintf(b, sizeof b, " --dem-relative-density %g", r.dem_relative_density);
+      r.command_line += b;
+    }
     std::snprintf(b, sizeof b, " --default-cv %g --step-fraction %g --max-iterations %ld --max-rounds %ld", r.default_cv,
                   o->step_fraction, o->max_iterations, r.max_rounds);
     r.command_line += b;

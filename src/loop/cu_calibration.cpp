@@ -339,6 +339,8 @@ void write_record(const CuCalibrationRequest& r, const CuCalibrationOutcome& out
     root.attr("material_file", out.material_file);
     root.attr("after_fit", out.after_fit);
     root.attr("quantile", out.fit.quantile);
+    root.attr("lab_relative_density", out.lab_relative_density);
+    root.attr("dem_relative_density", out.dem_relative_density);
     const auto P = r.free.size(), T = out.targets.size();
     {
       const io::H5Group g = root.create_group("free");
@@ -479,6 +481,9 @@ std::string write_material(const CuCalibrationRequest& r, const Runner& runner, 
   f << "#   " << r.command_line << "\n";
   f << "# Fitted to " << r.measured << " at the study's specimen (" << r.study << ", "
     << out.replicas_per_point << " packings per point):\n";
+  if (r.dem_relative_density >= 0)
+    f << "#   at DEM relative density " << g6(out.dem_relative_density) << " for the lab's Dr "
+      << g6(out.lab_relative_density) << ": a specimen of this material stands for the lab's soil at that Dr\n";
   for (std::size_t j = 0; j < r.free.size(); ++j)
     f << "#   " << r.free[j].key << " = " << g6(out.fit.value[j]) << ", 95% [" << g6(out.fit.lo95[j]) << ", "
       << g6(out.fit.hi95[j]) << "] (prior [" << g6(r.free[j].lo) << ", " << g6(r.free[j].hi) << "])\n";
@@ -563,7 +568,12 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
   if (const auto it = test.conditions.numbers.find("sigma3c"); it != test.conditions.numbers.end())
     runner.state().push_back("consolidation.sigma3=" + g6(it->second.central()));
   if (const auto it = test.conditions.numbers.find("Dr"); it != test.conditions.numbers.end())
-    runner.state().push_back("specimen.relative_density=" + g6(it->second.central()));
+    out.lab_relative_density = it->second.central();
+  if (r.dem_relative_density >= 0 && !(r.dem_relative_density > 0 && r.dem_relative_density < 1))
+    throw io::ConfigError("--dem-relative-density " + g6(r.dem_relative_density) + ": outside (0, 1)");
+  out.dem_relative_density = r.dem_relative_density >= 0 ? r.dem_relative_density : out.lab_relative_density;
+  if (out.dem_relative_density >= 0)
+    runner.state().push_back("specimen.relative_density=" + g6(out.dem_relative_density));
 
   // Only a contact law's parameters keep the packings common: the preparation freezes those
   // of sliding and rolling; anything else (damping, density, an effect) would prepare new ones.
@@ -606,6 +616,8 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
                   targets[i].sigma / defs[i]->scale, defs[i]->show, out.targets[i].sigma_source.c_str());
     std::printf("\n  state:");
     for (const auto& o : runner.state()) std::printf(" %s", o.c_str());
+    if (r.dem_relative_density >= 0)
+      std::printf(" (the DEM density standing for the lab's Dr %s)", g6(out.lab_relative_density).c_str());
     std::printf("; %ld packings of %s per point\n", out.replicas_per_point, r.study.c_str());
     std::fflush(stdout);
   }

@@ -301,8 +301,7 @@ void write_verdict(const io::H5Group& g, const Verdict& v) {
   q.attr("aicc", v.discrepancy.aicc);
 }
 
-void write_record(const LoopRequest& r, const LoopOutcome& out, const Residuals& R, const std::vector<CandidateRun>& runs,
-                  const std::vector<long>& used) {
+void write_record(const LoopRequest& r, const LoopOutcome& out, const Residuals& R, const std::vector<CandidateRun>& runs) {
   const std::string tmp = r.output + ".tmp";
   {
     const io::H5File f = io::H5File::create(tmp);
@@ -389,7 +388,6 @@ void write_record(const LoopRequest& r, const LoopOutcome& out, const Residuals&
       g.write_matrix("change", cr.signature.change.size(), std::size_t(n), ch, "ln N_L (magnitudes x used conditions)");
       g.write_matrix("variance", cr.signature.change.size(), std::size_t(n), va, "ln N_L^2");
     }
-    (void)used;
   }
   io::commit_file(tmp, r.output);
 }
@@ -618,7 +616,7 @@ LoopOutcome run_loop(const LoopRequest& r, MPI_Comm comm) {
                     out.rmse_before, out.rmse_after, out.loco_rmse);
       out.last_line = b;
       try {
-        write_record(r, out, R, runs, used);
+        write_record(r, out, R, runs);
       } catch (const std::exception& e) {
         out.ended = LoopOutcome::Ended::failed;
         out.message = std::string("writing ") + r.output + ": " + e.what();

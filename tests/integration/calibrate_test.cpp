@@ -172,6 +172,14 @@ TEST(Calibrate, RefusesBeforeAnythingRuns) {
   EXPECT_NE(read_file(bad).find("--free 'material.contact.normal.E_c=4e8:1e8': HI must exceed LO"), std::string::npos)
       << read_file(bad);
 
+  // A DEM density outside (0, 1) names the option and the range.
+  const std::string dem = (dir / "dem.log").string();
+  EXPECT_EQ(run(calibrate_argv(dir, {"--free", "material.contact.normal.E_c=1e8:4e8", "--target", "initial_modulus",
+                                     "--dem-relative-density", "1.5"}),
+                dem),
+            2);
+  EXPECT_NE(read_file(dem).find("--dem-relative-density 1.5: outside (0, 1)"), std::string::npos) << read_file(dem);
+
   // A free key outside the contact law would prepare new packings at every trial point.
   const std::string damping = (dir / "damping.log").string();
   EXPECT_EQ(run(calibrate_argv(dir, {"--free", "material.local_damping=0.3:0.9", "--target", "initial_modulus"}), damping),
