@@ -9,7 +9,7 @@ seed: 2025
 base: ../configs/quick_calibrated.yaml
 packings: 8
 set:
-  loading.cycles: 30          # cycle limit: replicas still standing are right-censored
+  loading.cycles: 150         # cycle limit (the lab's counts: 59-170): replicas still standing are right-censored
   output.vtk_dir: ""
 factors:
   loading.amplitude: [10.0e3, 15.0e3, 20.0e3]   # sigma_d, Pa (tests 1-3)

@@ -25,6 +25,7 @@ struct CalibrateOptions {
   std::vector<std::string> free;
   double step_fraction = 0.05;
   long max_iterations = 30;
+  double dem_relative_density = 0;  // the request's, when given
 };
 
 std::string show(const std::string& name, double x) {
@@ -137,7 +138,7 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--default-cv", r.default_cv, "a target's sd / value where the data set gives none")
       ->check(CLI::Range(1e-3, 1.0))
       ->capture_default_str();
-  cmd->add_option("--dem-relative-density", r.dem_relative_density,
+  auto* dem = cmd->add_option("--dem-relative-density", o->dem_relative_density,
                   "the DEM specimen's Dr that stands for the lab's, in (0, 1) [the lab's Dr]");
   cmd->add_option("--step-fraction", o->step_fraction, "finite-difference step in prior widths (>= 0.05)")
       ->check(CLI::Range(0.05, 0.25))
@@ -171,13 +172,14 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--watchdog", r.watchdog, "a replica that shows no progress this long (s) fails as hung")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->callback([o] {
+  cmd->callback([o, dem] {
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
     lab::install_stop_handlers();
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     auto& r = o->request;
+    if (dem->count()) r.dem_relative_density = o->dem_relative_density;
     // Every option that changes the fit (not --resume, -q or the watchdog).
     char b[256];
     r.command_line = "liq calibrate --measured " + r.measured + " --study " + r.study;
@@ -185,8 +187,8 @@ void add_calibrate_command(CLI::App& app) {
     for (const auto& s : r.fixed) r.command_line += " --set " + s;
     for (const auto& t : r.targets) r.command_line += " --target " + t;
     if (!r.test.empty()) r.command_line += " --test " + r.test;
-    if (r.dem_relative_density >= 0) {
-      std::snprintf(b, sizeof b, " --dem-relative-density %g", r.dem_relative_density);
+    if (r.dem_relative_density) {
+      std::snprintf(b, sizeof b, " --dem-relative-density %g", *r.dem_relative_density);
       r.command_line += b;
     }
     std::snprintf(b, sizeof b, " --default-cv %g --step-fraction %g --max-iterations %ld --max-rounds %ld", r.default_cv,

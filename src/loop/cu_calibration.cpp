@@ -61,6 +61,9 @@ const OutcomeDef* outcome_def(const std::string& name) {
   return nullptr;
 }
 
+// The lab's density as the outputs name it (a test may give none).
+std::string lab_dr_text(double dr) { return dr >= 0 ? "Dr " + g6(dr) : "state (the test gives no Dr)"; }
+
 struct Stopped {
   std::string cause;
 };
@@ -481,9 +484,9 @@ std::string write_material(const CuCalibrationRequest& r, const Runner& runner, 
   f << "#   " << r.command_line << "\n";
   f << "# Fitted to " << r.measured << " at the study's specimen (" << r.study << ", "
     << out.replicas_per_point << " packings per point):\n";
-  if (r.dem_relative_density >= 0)
-    f << "#   at DEM relative density " << g6(out.dem_relative_density) << " for the lab's Dr "
-      << g6(out.lab_relative_density) << ": a specimen of this material stands for the lab's soil at that Dr\n";
+  if (r.dem_relative_density)
+    f << "#   at DEM relative density " << g6(out.dem_relative_density) << " for the lab's "
+      << lab_dr_text(out.lab_relative_density) << ": a specimen of this material stands for the lab's soil there\n";
   for (std::size_t j = 0; j < r.free.size(); ++j)
     f << "#   " << r.free[j].key << " = " << g6(out.fit.value[j]) << ", 95% [" << g6(out.fit.lo95[j]) << ", "
       << g6(out.fit.hi95[j]) << "] (prior [" << g6(r.free[j].lo) << ", " << g6(r.free[j].hi) << "])\n";
@@ -569,9 +572,9 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
     runner.state().push_back("consolidation.sigma3=" + g6(it->second.central()));
   if (const auto it = test.conditions.numbers.find("Dr"); it != test.conditions.numbers.end())
     out.lab_relative_density = it->second.central();
-  if (r.dem_relative_density >= 0 && !(r.dem_relative_density > 0 && r.dem_relative_density < 1))
-    throw io::ConfigError("--dem-relative-density " + g6(r.dem_relative_density) + ": outside (0, 1)");
-  out.dem_relative_density = r.dem_relative_density >= 0 ? r.dem_relative_density : out.lab_relative_density;
+  if (r.dem_relative_density && !(*r.dem_relative_density > 0 && *r.dem_relative_density < 1))
+    throw io::ConfigError("--dem-relative-density " + g6(*r.dem_relative_density) + ": outside (0, 1)");
+  out.dem_relative_density = r.dem_relative_density ? *r.dem_relative_density : out.lab_relative_density;
   if (out.dem_relative_density >= 0)
     runner.state().push_back("specimen.relative_density=" + g6(out.dem_relative_density));
 
@@ -616,8 +619,8 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
                   targets[i].sigma / defs[i]->scale, defs[i]->show, out.targets[i].sigma_source.c_str());
     std::printf("\n  state:");
     for (const auto& o : runner.state()) std::printf(" %s", o.c_str());
-    if (r.dem_relative_density >= 0)
-      std::printf(" (the DEM density standing for the lab's Dr %s)", g6(out.lab_relative_density).c_str());
+    if (r.dem_relative_density)
+      std::printf(" (the DEM density standing for the lab's %s)", lab_dr_text(out.lab_relative_density).c_str());
     std::printf("; %ld packings of %s per point\n", out.replicas_per_point, r.study.c_str());
     std::fflush(stdout);
   }

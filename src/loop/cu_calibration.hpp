@@ -21,6 +21,7 @@
 // replicas and broadcasts their means), so the ensemble's replicas spread over all ranks.
 #include <mpi.h>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,12 +38,12 @@ struct CuCalibrationRequest {
   std::vector<FreeParameter> free;    // replica config keys with their priors and start points
   std::vector<std::string> fixed;     // `key=value` for every trial (after the study's own)
   double default_cv = 0.10;           // a target's sd / value where the data set gives none
-  // The DEM relative density that stands for the lab's (< 0: the lab's Dr itself). Dr is
+  // The DEM relative density that stands for the lab's (none: the lab's Dr itself). Dr is
   // measured against each material's own density limits, and spheres at the lab's Dr 0.3 sit
   // on the flow/dilation boundary, where packings split between flow and strong dilation and
   // no ensemble mean is calibratable (README); a declared, denser DEM state is then the
   // calibration's choice, recorded in its outputs.
-  double dem_relative_density = -1;
+  std::optional<double> dem_relative_density;
   CalibrationOptions fit;
   // "lm": the trust-region fit (calibration.hpp), for a model smooth in its parameters (a
   // friction that shears one packing); "surface": the response-surface fit
@@ -102,7 +103,8 @@ struct CuCalibrationOutcome {
   std::vector<std::vector<double>> scan_roughness;  // [parameter][target]: rms off a quadratic / mean se
   SizeCheck size_check;
   long replicas_per_point = 0;
-  double lab_relative_density = -1, dem_relative_density = -1;  // the test's Dr; the replicas' (-1: none)
+  // The test's Dr and the replicas' (the declared DEM density, else the lab's; -1: the test has no Dr).
+  double lab_relative_density = -1, dem_relative_density = -1;
   std::string material_file;             // written beside the HDF5 record (rank 0)
   std::vector<Trial> trials;             // every round's, in order
   std::vector<long> trial_round;

@@ -179,6 +179,12 @@ TEST(Calibrate, RefusesBeforeAnythingRuns) {
                 dem),
             2);
   EXPECT_NE(read_file(dem).find("--dem-relative-density 1.5: outside (0, 1)"), std::string::npos) << read_file(dem);
+  // 0 is given, not "none": refused too (the lab's Dr is used only when the option is absent).
+  EXPECT_EQ(run(calibrate_argv(dir, {"--free", "material.contact.normal.E_c=1e8:4e8", "--target", "initial_modulus",
+                                     "--dem-relative-density", "0"}),
+                dem),
+            2);
+  EXPECT_NE(read_file(dem).find("--dem-relative-density 0: outside (0, 1)"), std::string::npos) << read_file(dem);
 
   // A free key outside the contact law would prepare new packings at every trial point.
   const std::string damping = (dir / "damping.log").string();
