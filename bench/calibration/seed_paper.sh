@@ -17,9 +17,9 @@
 # Usage: bash bench/calibration/seed_paper.sh [packings] [check particles] [install] [calibrate options ...]
 # defaults: 8 packings, check at 2000 spheres; `install` copies the calibrated material to
 # configs/materials/silty_sand_calibrated.yaml (the full run only). Later arguments go to liq
-# calibrate (a reduced run: --set specimen.particles=300 --set loading.axial_strain=0.005).
+# calibrate (a reduced run: --set specimen.particles=400 --set loading.axial_strain=0.005).
 # Resumable: a stopped run (or one with more options) reruns nothing finished.
-# CI runs `OUT=build/bench-calibration-reduced bash bench/calibration/seed_paper.sh 2 600 no --set specimen.particles=300 --set
+# CI runs `OUT=build/bench-calibration-reduced bash bench/calibration/seed_paper.sh 2 600 no --set specimen.particles=400 --set
 # loading.axial_strain=0.005 --max-iterations 2` (reduced but real: it may end refused or not
 # converged, which the script reports).
 set -euo pipefail
