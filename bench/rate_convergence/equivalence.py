@@ -1,20 +1,27 @@
 """Equivalence test of a paired setting change on ln N_L (issue 14, item 6).
 
-Reads a study file with two conditions that differ only in KEY (listed in /conditions/values),
-pairs their replicas by packing, and tests d = ln N_L(slow) - ln N_L(fast) by two one-sided
-tests: equivalent when the 90% t-interval of mean d lies inside [-0.05, 0.05] (a change of
-N_L below 5%), different when it lies outside, undecided otherwise (exit 3: add packings).
-Pairs: a replica that flowed on first loading is not a cyclic count (pair excluded); two
-censored replicas carry no rate information (excluded); one censored gives only a bound on
-|d|, printed and excluded from the mean. Also prints steps and wall seconds per cycle of
-each setting (mean over its replicas that ran cycles).
-Usage: /usr/bin/python3 equivalence.py study.h5 KEY [margin]
+Reads a study file with two conditions that differ only in KEY (listed in /conditions/values;
+the first the faster setting), pairs their replicas by packing, and tests
+d = ln N_L(slow) - ln N_L(fast) by two one-sided tests: equivalent when the t-interval of mean d
+lies inside [-margin, margin] (margin 0.05: N_L within 5%), different when it lies outside,
+undecided otherwise (exit 3: add packings). The interval is 90% for one look; with K looks
+(packings added until it decides) each look's is 1 - 0.1/K (Bonferroni: 97.5% at 4), so that
+stopping at an early, lucky look keeps the 5% error per side.
+The mean is over pairs where both replicas liquefied cyclically: a flow on first loading is not
+a cyclic count and a censored replica has none, so those pairs are left out of it (the estimate
+is conditional on both liquefying). Their direction is known, though, and enters the sign test:
+one censored (it lasted longer) or one flowed (it failed sooner) counts for its side. Also the
+mean over the pairs whose faster N_L lies in [5, 30] cycles (the issue's window, where a
+half-cycle step of N_L is below the margin's scale), and steps and wall seconds per cycle of
+each setting's cyclic stage.
+Usage: /usr/bin/python3 equivalence.py study.h5 KEY [margin] [looks]
 """
 import math
 import sys
 
 import h5py
 import numpy as np
+from scipy.stats import binomtest
 from scipy.stats import t as student_t
 
 
@@ -22,9 +29,18 @@ def text(a):
     return [x.decode() if isinstance(x, bytes) else str(x) for x in a]
 
 
+def interval(x, level):
+    n = len(x)
+    m = float(np.mean(x))
+    h = student_t.ppf(0.5 + level / 2, n - 1) * float(np.std(x, ddof=1)) / math.sqrt(n)
+    return m, m - h, m + h
+
+
 def main():
     path, key = sys.argv[1], sys.argv[2]
     margin = float(sys.argv[3]) if len(sys.argv) > 3 else 0.05
+    looks = int(sys.argv[4]) if len(sys.argv) > 4 else 1
+    level = 1 - 0.1 / looks
     f = h5py.File(path, "r")
     levels = text(f["conditions/values"][key][()])
     if len(levels) != 2:
@@ -40,48 +56,75 @@ def main():
     by = {}
     for k in range(len(ids)):
         by[(int(cond[k]), int(pack[k]))] = k
-    d, notes = [], []
+    d, window, notes = [], [], []
+    sooner = later = tied = 0  # the slower setting's replica against the faster one's
     for p in sorted({int(x) for x in pack}):
         a, b = by.get((0, p)), by.get((1, p))
         if a is None or b is None:
             continue
         if status[a] != "ok" or status[b] != "ok":
             notes.append(f"packing {p}: failed replica, excluded")
+        elif flow[a] and flow[b]:
+            notes.append(f"packing {p}: both flowed on first loading, excluded")
         elif flow[a] or flow[b]:
-            notes.append(f"packing {p}: flow on first loading, excluded")
+            sooner += bool(flow[b])
+            later += bool(flow[a])
+            notes.append(f"packing {p}: flow on first loading at {levels[1] if flow[b] else levels[0]} "
+                         f"(N_L {NL[a]:.2f} -> {NL[b]:.2f}): out of the mean, in the sign test")
         elif cens[a] and cens[b]:
             notes.append(f"packing {p}: both censored, excluded")
         elif cens[a] or cens[b]:
-            bound = abs(math.log(NL[b] / NL[a]))
-            notes.append(f"packing {p}: one censored, |d| >= {bound:.3f}, excluded")
+            sooner += bool(cens[a])
+            later += bool(cens[b])
+            bound = math.log(NL[b] / NL[a])
+            notes.append(f"packing {p}: one censored, d {'<=' if cens[a] else '>='} {bound:+.3f}: out of the "
+                         f"mean, in the sign test")
         else:
             d.append(math.log(NL[b] / NL[a]))
+            if 5 <= NL[a] <= 30:
+                window.append(d[-1])
+            sooner += d[-1] < -0.01
+            later += d[-1] > 0.01
+            tied += abs(d[-1]) <= 0.01
             notes.append(f"packing {p}: N_L {NL[a]:.2f} -> {NL[b]:.2f}, d = {d[-1]:+.3f}")
     for n in notes:
         print("  " + n)
-    for c, level in enumerate(levels):
+    for c, lvl in enumerate(levels):
         spc, wpc = [], []
         for k in range(len(ids)):
             if int(cond[k]) != c or status[k] != "ok":
                 continue
-            r = f["replicas"][ids[k]]["result"].attrs
+            g = f["replicas"][ids[k]]
+            r = g["result"].attrs
             if r["cycles_run"] > 0:
-                spc.append(r["steps_per_cycle"])
-                wpc.append(r["wall_seconds"] / r["cycles_run"])
+                # the cyclic stage's own steps and time: the packing is prepared once and
+                # restored for the other setting, so the whole replica's would not compare
+                cyc = g["cost"]["05_cyclic_loading"].attrs
+                spc.append(cyc["steps"] / r["cycles_run"])
+                wpc.append(cyc["wall_seconds"] / r["cycles_run"])
         if spc:
-            print(f"  {key} = {level}: {np.mean(spc):.0f} steps per cycle, {np.mean(wpc):.2f} s per cycle "
-                  f"(whole replica / cycles run; {len(spc)} replicas)")
+            print(f"  {key} = {lvl}: {np.mean(spc):.0f} steps per cycle, {np.mean(wpc):.2f} s per cycle "
+                  f"(cyclic stage / cycles run; {len(spc)} replicas)")
+    # N_L moves in steps of about half a cycle (ru peaks as q passes 0), so most pairs tie and a
+    # few move by a step: the sign of those that move says whether the change is systematic,
+    # whatever the heavy tail does to the t-interval (two-sided sign test, ties dropped).
+    p_sign = binomtest(sooner, sooner + later).pvalue if sooner + later else 1.0
+    print(f"  {levels[1]} vs {levels[0]}: sooner in {sooner}, later in {later}, tied (|d| <= 0.01) in {tied} "
+          f"pairs; sign test p {p_sign:.3g}" + (f"; median d {float(np.median(d)):+.3f}" if d else ""))
+    pct = f"{100 * level:g}%"
+    if len(window) >= 3:
+        m, lo, hi = interval(window, level)
+        print(f"  faster N_L in [5, 30] cycles: mean d {m:+.3f}, {pct} CI [{lo:+.3f}, {hi:+.3f}] over "
+              f"{len(window)} pairs")
     n = len(d)
     if n < 3:
         print(f"undecided: {n} usable pairs")
         sys.exit(3)
-    m, s = float(np.mean(d)), float(np.std(d, ddof=1))
-    h = student_t.ppf(0.95, n - 1) * s / math.sqrt(n)
-    lo, hi = m - h, m + h
+    m, lo, hi = interval(d, level)
     verdict = ("equivalent" if -margin < lo and hi < margin else
                "different" if hi < -margin or lo > margin else "undecided")
-    print(f"mean paired ln N_L ratio ({levels[1]} vs {levels[0]}) {m:+.3f}, 90% CI [{lo:+.3f}, {hi:+.3f}] "
-          f"over {n} pairs (margin +-{margin}): {verdict}")
+    print(f"mean paired ln N_L ratio ({levels[1]} vs {levels[0]}) {m:+.3f}, {pct} CI [{lo:+.3f}, {hi:+.3f}] "
+          f"over {n} pairs (margin +-{margin}{f', {looks} looks' if looks > 1 else ''}): {verdict}")
     sys.exit(3 if verdict == "undecided" else 0)
 
 
