@@ -1,7 +1,9 @@
-# Quick replica: a small periodic specimen of loose silty sand (Dr 0.4 against the DEM's own
-# e_min/e_max) under two-way (seismic-like) cyclic loading. Seed 1 liquefies (ru >= 0.95) in
-# 2.5 cycles, ~6 s on one core (plus ~30 s once per machine for the cached density limits);
-# seeds 2-6 take 2-17 cycles or more: 600 spheres at one Dr still differ in fabric.
+# The uncalibrated quick replica (the quick config before issue 14's calibration): a small
+# periodic specimen of loose silty sand (Dr 0.4 against the DEM's own e_min/e_max) of the
+# modulus-only material (peak q 39 kPa in the CU test, against the lab's 285) under two-way
+# loading. Not the paper's soil: the tests of mechanics (criteria, restart, failures, the study
+# runner) use it because it liquefies within a few cycles. Seed 1 liquefies (ru >= 0.95) in
+# 2.5 cycles, ~6 s on one core (plus ~30 s once per machine for the cached density limits).
 # Sizes are scaled up 17.6x (d50 ~ 2.5 mm) keeping the grading's shape.
 material: materials/silty_sand_modulus.yaml
 specimen:

@@ -1,8 +1,8 @@
-# The quick replica (600 periodic spheres) of the calibrated material
+# A quick-sized replica (600 periodic spheres) of the calibrated material
 # (materials/silty_sand_calibrated.yaml) at the DEM density that stands for the lab's Dr 0.3
 # (DEM Dr 0.6 against the calibration's frozen limits, e 0.509), under Table 2's train load of
 # test 1 (q_s 30 kPa applied drained, biased sine of sigma_d 10 kPa at 1 Hz, sigma'_3c 100 kPa).
-# Not yet the quick start's config: issue 14 measures it first (ensembles/table2_periodic.yaml).
+# ensembles/table2_periodic.yaml runs Table 2 tests 1-3 on it (README).
 material: materials/silty_sand_calibrated.yaml
 specimen:
   geometry: periodic

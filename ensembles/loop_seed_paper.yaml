@@ -1,5 +1,5 @@
 # The loop on the seed paper's lab counts (configs/measured/seed_paper.yaml, Table 5's
-# Experimental rows): the quick periodic specimen (600 spheres) at the lab's state (Dr 0.3,
+# Experimental rows): the uncalibrated quick periodic specimen (600 spheres) at the lab's state (Dr 0.3,
 # sigma'_3c 100 kPa; the data set gives q_s, sigma_d, f and the waveform), the static deviator
 # applied drained as the lab did, up to 200 cycles (the lab's counts reach 170). The material is
 # not calibrated (issue 14), so the loop's verdict describes this material, not the paper's soil.
@@ -7,7 +7,7 @@
 #     --study ensembles/loop_seed_paper.yaml -o loop_seed_paper.h5
 name: loop_seed_paper
 seed: 2026
-base: ../configs/quick.yaml
+base: ../configs/quick_uncalibrated.yaml
 packings: 4
 set:
   specimen.relative_density: 0.3

@@ -54,10 +54,17 @@ add_test(NAME integration/restart_variants_long COMMAND integration_restart_test
 set_tests_properties(integration/restart_variants_long PROPERTIES LABELS "integration;long" COST 600 TIMEOUT 3600
                      ENVIRONMENT "LIQ_SPECIMEN_CACHE=off"
                      DEPENDS physics/consolidation_cylinder_test)
-# The quick material's density limits (~1M steps, ~30 s) are computed once, by the quick run,
-# and cached for every test that prepares a specimen of it (configs quick and monotonic_cu):
-# without the fixture, each of those that -j2 starts beside the quick run would compute them too.
-set_tests_properties(integration/quick_cyclic_test PROPERTIES COST 600 FIXTURES_SETUP quick_limits)
+# The uncalibrated quick material's density limits (~1M steps, ~30 s) are computed once, by a
+# one-cycle run of configs/quick_uncalibrated.yaml, and cached for every test that prepares a
+# specimen of it (that config and monotonic_cu): without the fixture, each of those that -j2
+# starts beside it would compute them too. (configs/quick.yaml, the calibrated material, ships
+# its limits frozen: its run measures none.)
+add_test(NAME integration/quick_limits
+         COMMAND liq run ${PROJECT_SOURCE_DIR}/configs/quick_uncalibrated.yaml -q
+                 -o ${PROJECT_BINARY_DIR}/test-quick-limits.h5 --set cache_dir=${PROJECT_BINARY_DIR}/test-cache
+                 --set loading.cycles=1)
+set_tests_properties(integration/quick_limits PROPERTIES LABELS integration COST 1000 FIXTURES_SETUP quick_limits)
+set_tests_properties(integration/quick_cyclic_test PROPERTIES COST 600)
 set_tests_properties(integration/ensemble_test integration/precision_target_test integration/study_file_test
                      integration/interruption_test integration/restart_test integration/exit_codes_test
                      integration/monotonic_cu_test physics/consolidation_periodic_test physics/undrained_elastic_test

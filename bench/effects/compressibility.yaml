@@ -4,7 +4,7 @@
 # prior: an unsaturated specimen), which shows what the law can move.
 name: effect_compressibility
 seed: 12
-base: ../../configs/quick.yaml
+base: ../../configs/quick_uncalibrated.yaml
 packings: 8
 set:
   loading.cycles: 30

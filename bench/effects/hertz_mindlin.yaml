@@ -6,7 +6,7 @@
 # skeleton. Each model has its own DEM density limits (Dr 0.4 against each one's e_min, e_max).
 name: effect_hertz_mindlin
 seed: 12
-base: ../../configs/quick.yaml
+base: ../../configs/quick_uncalibrated.yaml
 packings: 8
 set:
   loading.cycles: 30

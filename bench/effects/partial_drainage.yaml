@@ -4,7 +4,7 @@
 # (k = 6.5e-8 m/s, outside the prior: valves slightly open), which shows what the law can move.
 name: effect_partial_drainage
 seed: 12
-base: ../../configs/quick.yaml
+base: ../../configs/quick_uncalibrated.yaml
 packings: 8
 set:
   loading.cycles: 30

@@ -4,7 +4,7 @@
 # relative to each material's own e_min and e_max (measured once and cached).
 name: effect_rolling
 seed: 12
-base: ../../configs/quick.yaml
+base: ../../configs/quick_uncalibrated.yaml
 packings: 8
 set:
   loading.cycles: 30

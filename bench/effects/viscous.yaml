@@ -5,7 +5,7 @@
 # the physical clock). d ln N_L / d ln f = (paired change 0.5 -> 2.5 Hz) / ln 5.
 name: effect_viscous
 seed: 12
-base: ../../configs/quick.yaml
+base: ../../configs/quick_uncalibrated.yaml
 packings: 8
 set:
   loading.cycles: 30

@@ -9,7 +9,7 @@ out=${1:-/tmp/liq-bench-scheduling}
 rm -rf "$out" && mkdir -p "$out"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # Density limits first, so the benchmark times replicas, not the once-per-material measurement.
-build/liq run configs/quick.yaml --set loading.cycles=1 -q -o "$out/warm.h5" > /dev/null
+build/liq run configs/quick_uncalibrated.yaml --set loading.cycles=1 -q -o "$out/warm.h5" > /dev/null
 mpirun -np 2 build/liq ensemble bench/ensemble/scheduling.yaml -o "$out/study.h5" -q > "$out/summary.txt"
 /usr/bin/python3 - "$out/study.h5" <<'PY'
 import sys, h5py

@@ -2,7 +2,7 @@
 # (4 stress levels, a 6-cycle limit), 16 per rank under mpirun -np 2.
 name: scheduling_bench
 seed: 99
-base: ../../configs/quick.yaml
+base: ../../configs/quick_uncalibrated.yaml
 packings: 8
 set:
   loading.cycles: 6

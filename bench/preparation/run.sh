@@ -5,14 +5,14 @@
 # compressions, and the steps the preparation took (the specimen's own, from /stages), beside
 # each seed's pair.
 # Usage: bash bench/preparation/run.sh [config] [seeds] [particles] [METHOD,...] [KEY=VALUE]...
-# defaults: configs/quick.yaml, 40 (seeds 1..40), 600, friction_descent,friction. Each replica
+# defaults: configs/quick_uncalibrated.yaml, 40 (seeds 1..40), 600, friction_descent,friction. Each replica
 # runs one loading cycle after its preparation (the cheapest whole replica); its file is kept,
 # so a rerun redoes only what is missing. No specimen cache: every preparation is made.
 # ~8 s per 600-sphere preparation, ~25 s at 2000, on one core; two run at a time.
-# CI runs `bash bench/preparation/run.sh configs/quick.yaml 2 300` (reduced but real).
+# CI runs `bash bench/preparation/run.sh configs/quick_uncalibrated.yaml 2 300` (reduced but real).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-config=${1:-configs/quick.yaml}
+config=${1:-configs/quick_uncalibrated.yaml}
 seeds=${2:-40}
 particles=${3:-600}
 methods=${4:-friction_descent,friction}

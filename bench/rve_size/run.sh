@@ -5,16 +5,18 @@
 # per replica, and each size's median against the largest's (the ratio's CI), which names the
 # smallest representative size.
 # Usage: bash bench/rve_size/run.sh [config] [sigma_d Pa] [cycle limit] [SIZE:PACKINGS,...] [KEY=VALUE]...
-# defaults: configs/quick.yaml, 30e3 (CSR 0.15), 30, 600:30,2000:30,6000:10; every KEY=VALUE
-# is set on every replica (e.g. material=... for another material, time_scaling.periods_T1=...).
+# defaults: configs/quick.yaml (the calibrated material), 50e3 (CSR 0.25), 40,
+# 600:30,2000:30,6000:10; every KEY=VALUE is set on every replica (e.g. material=... for another
+# material, time_scaling.periods_T1=...). The quick config gives its density limits (the
+# calibration's frozen table), so every size is prepared to the same void ratio, e 0.509.
 # Each size is its own study (out/rve_<size>.h5), resumed when rerun: a stopped run loses no
-# finished replica. ~1 min per 600-sphere replica, 3-6 min at 2000 on one core (quick config).
-# CI runs `bash bench/rve_size/run.sh configs/quick.yaml 35e3 3 300:3,600:3` (reduced but real).
+# finished replica. ~15-60 s per 600-sphere replica on one core at 20 T_1.
+# CI runs `bash bench/rve_size/run.sh configs/quick.yaml 50e3 3 300:3,600:3` (reduced but real).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 config=${1:-configs/quick.yaml}
-amplitude=${2:-30.0e3}
-cycles=${3:-30}
+amplitude=${2:-50.0e3}
+cycles=${3:-40}
 sizes=${4:-600:30,2000:30,6000:10}
 shift $(( $# > 4 ? 4 : $# )) || true
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

@@ -12,7 +12,7 @@ cycles=${2:-150}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 out=${OUT:-build/bench-train-loads}
 mkdir -p "$out"
-sed -e "s#^base: .*#base: $PWD/configs/quick_calibrated.yaml#" -e "s#^packings: .*#packings: $packings#" \
+sed -e "s#^base: .*#base: $PWD/configs/train_load_periodic.yaml#" -e "s#^packings: .*#packings: $packings#" \
   -e "s#^  loading.cycles: .*#  loading.cycles: $cycles#" ensembles/table2_periodic.yaml > "$out/study.yaml"
 start=$(date +%s)
 mpirun -np 2 --oversubscribe build/liq ensemble "$out/study.yaml" -o "$out/study.h5" --resume -q > /dev/null

@@ -27,7 +27,7 @@ TEST(ExitCodes, BadInputIsTwo) {
   EXPECT_EQ(exit_code("bench --particles 1"), 2);  // below the range [2, 1e8]
   EXPECT_EQ(exit_code("bench --law no_such_law"), 2);
   EXPECT_EQ(exit_code(""), 2);  // a subcommand is required
-  const std::string quick = std::string(LIQ_SOURCE_DIR) + "/configs/quick.yaml";
+  const std::string quick = std::string(LIQ_SOURCE_DIR) + "/configs/quick_uncalibrated.yaml";
   const std::string study = std::string(LIQ_SOURCE_DIR) + "/ensembles/quickstart.yaml";
   EXPECT_EQ(exit_code("run " + quick + " --checkpoint-every -1"), 2);
   EXPECT_EQ(exit_code("ensemble " + study + " --wall-time 2x"), 2);  // not a unit of time
@@ -39,7 +39,7 @@ TEST(ExitCodes, BadInputIsTwo) {
 TEST(ExitCodes, AFailedReplicaIsThree) {
   // dt = 1 s is far above the stable step: the replica fails once its specimen exists.
   const std::string out = std::string(LIQ_BINARY_DIR) + "/test-exit-codes-failed.h5";
-  EXPECT_EQ(exit_code("run " + std::string(LIQ_SOURCE_DIR) + "/configs/quick.yaml --set timestep.dt=1.0 -o " + out +
+  EXPECT_EQ(exit_code("run " + std::string(LIQ_SOURCE_DIR) + "/configs/quick_uncalibrated.yaml --set timestep.dt=1.0 -o " + out +
                       " --set cache_dir=" + std::string(LIQ_BINARY_DIR) + "/test-cache"),
             3);
 }
@@ -51,7 +51,7 @@ TEST(ExitCodes, AReplicaWhoseInputsChangedSincePlanningIsTwo) {
   // unchanged inputs agree.)
   const std::string out = std::string(LIQ_BINARY_DIR) + "/test-exit-codes-stale.h5";
   std::remove(out.c_str());
-  EXPECT_EQ(exit_code("run " + std::string(LIQ_SOURCE_DIR) + "/configs/quick.yaml --seal-id 0123456789abcdef -o " +
+  EXPECT_EQ(exit_code("run " + std::string(LIQ_SOURCE_DIR) + "/configs/quick_uncalibrated.yaml --seal-id 0123456789abcdef -o " +
                       out + " --set cache_dir=" + std::string(LIQ_BINARY_DIR) + "/test-cache"),
             2);
   EXPECT_NE(std::system(("test -e " + out).c_str()), 0) << out << " was written";

@@ -56,7 +56,7 @@ void expect_cached_replica_is_the_prepared_one(const std::string& method) {
   fs::create_directories(dir);
   for (const auto& e : fs::directory_iterator(test::test_cache_dir()))  // the limits, not a specimen
     if (e.path().filename().string().rfind("density_limits_", 0) == 0) fs::copy(e.path(), dir / e.path().filename());
-  const auto spec = io::read_replica_spec(test::config_path("quick.yaml"),
+  const auto spec = io::read_replica_spec(test::config_path("quick_uncalibrated.yaml"),
                                           {"specimen.particles=300", "specimen.seed=2", "loading.cycles=2",
                                            "specimen.preparation=" + method, "cache_dir=" + dir.string()});
   const lab::ReplicaResult a = test::run_quiet(spec);

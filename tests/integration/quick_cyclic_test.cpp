@@ -120,14 +120,14 @@ TEST(QuickCyclic, EnergyLedgerBalances) {
   EXPECT_NE(res.series.back().e_boundary, 0.0);  // the boundary did work: the check is not 0/0
 }
 
-// Acceptance 6: the loose quick specimen liquefies under two-way loading: ru passes 0.95, the
+// Acceptance 6: the quick specimen (DEM Dr 0.6, standing for the lab's loose Dr 0.3) liquefies under two-way loading: ru passes 0.95, the
 // result names the cycle, and every criterion's count agrees with the recorded series.
 TEST(QuickCyclic, LiquefiesAndTheCountsMatchTheSeries) {
   const auto& res = quick_run().result;
   ASSERT_EQ(res.status, "ok") << res.reason;
   ASSERT_TRUE(res.liquefied);
   EXPECT_FALSE(res.censored);
-  EXPECT_FALSE(res.flow_first_load);  // the first reversal is at cycle 0.25, N_L is 2
+  EXPECT_FALSE(res.flow_first_load);  // the first reversal is at cycle 0.25, N_L is 3
   EXPECT_EQ(res.primary, "ru_or_double_amplitude");
   EXPECT_GE(res.ru_peak, 0.95);
   ASSERT_GT(res.N_ru, 0);
@@ -161,7 +161,7 @@ TEST(QuickCyclic, LiquefiesAndTheCountsMatchTheSeries) {
     EXPECT_NEAR(last.ru, res.ru_peak, 1e-12);  // all earlier states were below 0.95
   }
   // (Double amplitude over any half cycle is checked on closed-form signals in
-  // unit/criteria_test: this replica reaches ru 0.95 with at most 3.75% between two extrema,
+  // unit/criteria_test: this replica reaches ru 0.95 with at most 2.2% between two extrema,
   // so a check of the rule here could not fail.)
 }
 
@@ -169,7 +169,7 @@ TEST(QuickCyclic, LiquefiesAndTheCountsMatchTheSeries) {
 // of its target; there is one peak and one trough per cycle run.
 TEST(QuickCyclic, DeliveredLoadFollowsTheTarget) {
   const auto& res = quick_run().result;
-  const double sigma_d = quick_spec().loading.amplitude;
+  const double sigma_d = lab_spec("quick.yaml").loading.amplitude;
   int peaks = 0, troughs = 0;
   for (const auto& row : res.extrema) {
     EXPECT_LT(std::abs(row.q - row.q_target), 0.02 * sigma_d) << "cycle " << row.cycle;
@@ -203,12 +203,12 @@ TEST(QuickCyclic, WritesVtkSnapshotsAndSeries) {
 // store at a given contact network is quadratic in the forces, E_strain ~ sigma^2: were the
 // kinetic energy E_kin all stored in them, the stress would move by
 //   d_sigma = p' E_kin / (2 E_strain),
-// which must stay below the delivery tolerance, 2% of sigma_d (700 Pa). The two energies come
+// which must stay below the delivery tolerance, 2% of sigma_d (1000 Pa). The two energies come
 // from the particles' velocities and the springs' forces, not from the servo, the clock or the
 // stress read-out that set the loading rate. A loading that is too fast for the specimen (the
-// waveform clock on T_1 instead of T_sim, no slow-down) breaks it: d_sigma 773 Pa at cycle 3.75,
-// where this run has at most 464 Pa, at cycle 1.75, the last trough before ru reaches 0.95. The
-// unbalanced-force ratio and the inertial number are printed beside it.
+// waveform clock on T_1 instead of T_sim, no slow-down) breaks it: d_sigma 1108 Pa at cycle 3.75
+// and more after, where this run has at most 336 Pa, at cycle 2.25. The unbalanced-force ratio
+// and the inertial number are printed beside it.
 TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
   const auto& run = quick_run();
   const auto& cost = run.result.cost;
@@ -241,10 +241,11 @@ TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
   EXPECT_GT(cost[4].steps, 0) << "time scaling";
   EXPECT_NEAR(wall, r.wall_seconds, 1e-9 * r.wall_seconds);
   // The same figures on stderr.
-  // This run is the suite's fixture that measures the quick material's density limits on a
-  // fresh build tree, and reads them from the test cache after that: either way its line says so.
+  // The quick config gives its density limits (the calibration's frozen table): its line shows
+  // 0 steps and no measurement, and a config that measures them would show both.
   EXPECT_NE(run.stdout_text.find("cost: density limits " + std::to_string(cost[0].steps) + " steps"), std::string::npos)
       << run.stdout_text;
+  EXPECT_EQ(cost[0].steps, 0) << "limits given in the config are not measured";
   EXPECT_EQ(cost[0].steps == 0, run.stdout_text.find("density limits: mu_prep") == std::string::npos)
       << "measured now exactly when the log shows the measurement";
   EXPECT_NE(run.stdout_text.find("cyclic loading " + std::to_string(cost.back().steps) + " steps"), std::string::npos)
@@ -253,7 +254,7 @@ TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
 
 TEST(QuickCyclic, ReportsResolutionAndCost) {
   const auto& res = quick_run().result;
-  const double sigma_d = quick_spec().loading.amplitude;
+  const double sigma_d = lab_spec("quick.yaml").loading.amplitude;
   std::printf("quick: %ld particles, d50 %.3g mm, Dr %.3f, wall %.1f s (%.2f s/cycle), %.0f steps/cycle, "
               "dt/dt_crit %.2f, inertial number max %.2e (bound %.0e, clock min %.2f), N_L %.2f\n",
               res.particles, 1e3 * res.d50, res.Dr_reached, res.wall_seconds, res.seconds_per_cycle,

@@ -39,7 +39,7 @@ def main(binary_dir, out_dir):
     if os.path.isdir(out_dir):
         shutil.rmtree(out_dir)  # this build's replicas, never an earlier build's
     os.makedirs(out_dir)
-    base = os.path.join(HERE, "..", "..", "configs", "quick.yaml")
+    base = os.path.join(HERE, "..", "..", "configs", "quick_uncalibrated.yaml")
     for name, text in (("synth.yaml", SYNTH), ("loop.yaml", LOOP)):
         with open(os.path.join(out_dir, name), "w") as f:
             f.write(text.format(base=base))

@@ -57,7 +57,7 @@ def main(binary_dir, out_dir):
     os.makedirs(out_dir, exist_ok=True)
     study = os.path.join(out_dir, "report_marks.yaml")
     with open(study, "w") as f:
-        f.write(STUDY.format(base=os.path.join(HERE, "..", "..", "configs", "quick.yaml")))
+        f.write(STUDY.format(base=os.path.join(HERE, "..", "..", "configs", "quick_uncalibrated.yaml")))
     h5 = os.path.join(out_dir, "report_marks.h5")
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     for stale in (h5, h5[:-3] + ".replicas"):  # this build's replicas, never an earlier build's

@@ -30,7 +30,7 @@ fs::path work_dir() {
 }
 
 std::vector<std::string> liq_run(const std::string& out, std::vector<std::string> extra,
-                                 const std::string& config = "quick.yaml",
+                                 const std::string& config = "quick_uncalibrated.yaml",
                                  std::vector<std::string> sets = {"loading.amplitude=25e3"}) {
   std::vector<std::string> argv = {std::string(LIQ_BINARY_DIR) + "/liq", "run", test::config_path(config), "-o", out,
                                    "--set", "cache_dir=" + test::test_cache_dir()};
@@ -217,17 +217,17 @@ TEST(RestartVariants, EachEffectLawAndGeometryResumesToTheSameBits) {
   };
   const std::string vtk = (work_dir() / "vtk").string();
   const std::vector<Variant> variants = {
-      {"viscous_fluid", "quick.yaml",
+      {"viscous_fluid", "quick_uncalibrated.yaml",
        with({"material.effects=[{effect: fluid_drag, eta: 1.3e-3}, {effect: lubrication, eta: 1.3e-3}]",
              "output.vtk_cycles=[0.25, 1.0, 1.5]", "output.vtk_dir=" + vtk}),
        "0.5"},
-      {"partial_drainage", "quick.yaml", with({"drainage={law: partial, permeability: 6.5e-8}"}), "0.5"},
-      {"hertz_mindlin", "quick.yaml",
+      {"partial_drainage", "quick_uncalibrated.yaml", with({"drainage={law: partial, permeability: 6.5e-8}"}), "0.5"},
+      {"hertz_mindlin", "quick_uncalibrated.yaml",
        with({"material.contact={normal: {law: hertz, G: 3.5e9, nu: 0.25}, tangential: {law: mindlin, G: 3.5e9, "
              "nu: 0.25, mu: 0.5}, damping: {law: viscous, beta_n: 0.0, beta_s: 0.0}, rolling: {law: none}}"}),
        "0.5"},
-      {"rolling", "quick.yaml", with({"material.contact.rolling={law: rrlinear, mu_r: 0.3}"}), "0.5"},
-      {"rate_friction", "quick.yaml",
+      {"rolling", "quick_uncalibrated.yaml", with({"material.contact.rolling={law: rrlinear, mu_r: 0.3}"}), "0.5"},
+      {"rate_friction", "quick_uncalibrated.yaml",
        with({"material.contact.tangential={law: rate_friction, kappa: 1.0, mu: 0.5, a: 0.02}"}), "0.5"},
       {"cylinder", "table2/1.yaml",
        {"specimen.diameter=0.070", "specimen.height=0.070", "specimen.size_scale=41",

@@ -27,7 +27,7 @@ TEST(SharedCache, ConcurrentReplicasMeasureTheDensityLimitsOnce) {
   fs::create_directories(dir);
   // A 300-sphere specimen of the quick material (its own cache entry, in a fresh directory):
   // ~10 s of density limits, one cycle of loading.
-  const std::string run = std::string(LIQ_BINARY_DIR) + "/liq run " + config_path("quick.yaml") +
+  const std::string run = std::string(LIQ_BINARY_DIR) + "/liq run " + config_path("quick_uncalibrated.yaml") +
                           " --set specimen.particles=300 --set loading.cycles=1 --set cache_dir=" +
                           (dir / "cache").string() + " -o " + (dir / "replica").string();
   const std::string both = "(" + run + "1.h5 --set specimen.seed=2 2> " + (dir / "1.log").string() + " & " + run +

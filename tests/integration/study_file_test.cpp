@@ -35,7 +35,7 @@ const std::string& study_file() {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path study = dir / "summary_fields.yaml";
-    std::ofstream(study) << "name: summary_fields\nseed: 3\nbase: " << test::config_path("quick.yaml")
+    std::ofstream(study) << "name: summary_fields\nseed: 3\nbase: " << test::config_path("quick_uncalibrated.yaml")
                          << "\ncache_dir: " << test::test_cache_dir()
                          << "\npackings: 2\nset:\n  loading.cycles: 3\nfactors:\n"
                             "  loading.amplitude: [40.0e3, 50.0e3, 60.0e3]\n  loading.frequency: [1.0, 2.0]\n";

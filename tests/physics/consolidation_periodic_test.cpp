@@ -4,7 +4,7 @@
 namespace liq::test {
 namespace {
 
-TEST(Consolidation, PeriodicReachesStressAndDensity) { check_seeds("quick.yaml", {}); }
+TEST(Consolidation, PeriodicReachesStressAndDensity) { check_seeds("quick_uncalibrated.yaml", {}); }
 
 }  // namespace
 }  // namespace liq::test

@@ -21,8 +21,10 @@ inline io::ReplicaSpec lab_spec(const std::string& config, std::vector<std::stri
   return io::read_replica_spec(config_path(config), overrides);
 }
 
+// The uncalibrated quick replica: it liquefies within a few cycles, so the tests of mechanics
+// (criteria, drainage, restart, failures) stay short; configs/quick.yaml is the calibrated one.
 inline io::ReplicaSpec quick_spec(std::vector<std::string> overrides = {}) {
-  return lab_spec("quick.yaml", std::move(overrides));
+  return lab_spec("quick_uncalibrated.yaml", std::move(overrides));
 }
 
 struct Silent : lab::Progress {};

@@ -40,7 +40,7 @@ inline fs::path fresh_dir(const std::string& name) {
 inline std::string write_study(const fs::path& dir, const std::string& name, const std::string& body, int seed = 7) {
   const fs::path p = dir / (name + ".yaml");
   std::ofstream f(p);
-  f << "name: " << name << "\nseed: " << seed << "\nbase: " << test::config_path("quick.yaml") << "\n"
+  f << "name: " << name << "\nseed: " << seed << "\nbase: " << test::config_path("quick_uncalibrated.yaml") << "\n"
     << "cache_dir: " << test::test_cache_dir() << "\n" << body;
   return p.string();
 }

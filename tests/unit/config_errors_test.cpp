@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 // The quick config copied to a scratch file with one line replaced; returns its path.
 std::string quick_with(const std::string& from, const std::string& to) {
-  std::ifstream in(config_path("quick.yaml"));
+  std::ifstream in(config_path("quick_uncalibrated.yaml"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -32,7 +32,7 @@ std::string quick_with(const std::string& from, const std::string& to) {
 }
 
 // The quick config over a copy of its material with one line replaced; returns the material's
-// path (the config sits beside it as quick.yaml).
+// path (the config sits beside it as quick_uncalibrated.yaml).
 std::string material_with(const std::string& from, const std::string& to) {
   std::ifstream in(config_path("materials/silty_sand_modulus.yaml"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -42,11 +42,11 @@ std::string material_with(const std::string& from, const std::string& to) {
   const fs::path dir = fs::temp_directory_path() / ("liq-material-test-" + std::to_string(::getpid()));
   fs::create_directories(dir / "materials");
   std::ofstream(dir / "materials" / "silty_sand_modulus.yaml") << text;
-  fs::copy_file(config_path("quick.yaml"), dir / "quick.yaml", fs::copy_options::overwrite_existing);
+  fs::copy_file(config_path("quick_uncalibrated.yaml"), dir / "quick_uncalibrated.yaml", fs::copy_options::overwrite_existing);
   return (dir / "materials" / "silty_sand_modulus.yaml").string();
 }
 std::string quick_beside(const std::string& material) {
-  return (fs::path(material).parent_path().parent_path() / "quick.yaml").string();
+  return (fs::path(material).parent_path().parent_path() / "quick_uncalibrated.yaml").string();
 }
 
 int line_of(const std::string& file, const std::string& fragment) {
@@ -109,16 +109,16 @@ TEST(ConfigErrors, FrozenPreparationKeys) {
                                    "relative_density: 0.4\n  density_limits: [[0, 0.45], [0.5, 0.44]]");
   expect_all(error_of(f), {f + ":" + std::to_string(line_of(f, "density_limits")) + ":", "'specimen.density_limits'",
                            "rise in both"});
-  expect_all(error_of(config_path("quick.yaml"), {"specimen.density_limits=[[0, 0.45]]"}),
+  expect_all(error_of(config_path("quick_uncalibrated.yaml"), {"specimen.density_limits=[[0, 0.45]]"}),
              {"(--set specimen.density_limits)", "at least two rows"});
-  expect_all(error_of(config_path("quick.yaml"), {"specimen.preparation_contact={roling: {mu_r: 0.1}}"}),
+  expect_all(error_of(config_path("quick_uncalibrated.yaml"), {"specimen.preparation_contact={roling: {mu_r: 0.1}}"}),
              {"'specimen.preparation_contact'", "unknown slot 'roling'"});
   // A parameter laid over the material's law is checked against that law.
-  expect_all(error_of(config_path("quick.yaml"), {"specimen.preparation_contact={rolling: {law: rrlinear}}"}),
+  expect_all(error_of(config_path("quick_uncalibrated.yaml"), {"specimen.preparation_contact={rolling: {law: rrlinear}}"}),
              {"preparation_contact", "mu_r"});
   // Laid over the material's own law, a preparation friction changes the replica's inputs.
-  const auto a = io::read_replica_spec(config_path("quick.yaml"));
-  const auto b = io::read_replica_spec(config_path("quick.yaml"),
+  const auto a = io::read_replica_spec(config_path("quick_uncalibrated.yaml"));
+  const auto b = io::read_replica_spec(config_path("quick_uncalibrated.yaml"),
                                        {"specimen.preparation_contact={rolling: {law: rrlinear, mu_r: 0.1}}"});
   ASSERT_TRUE(b.specimen.preparation_contact.has_value());
   EXPECT_EQ(b.specimen.preparation_contact->rolling.name, "rrlinear");
@@ -133,9 +133,9 @@ TEST(ConfigErrors, NegativeFrequency) {
 }
 
 TEST(ConfigErrors, OverrideErrorsNameTheOverride) {
-  const std::string what = error_of(config_path("quick.yaml"), {"loading.amplitude=-5"});
-  expect_all(what, {"quick.yaml (--set loading.amplitude)", "'loading.amplitude'", "outside (0, inf) Pa"});
-  expect_all(error_of(config_path("quick.yaml"), {"loading.amplitud=5"}),
+  const std::string what = error_of(config_path("quick_uncalibrated.yaml"), {"loading.amplitude=-5"});
+  expect_all(what, {"quick_uncalibrated.yaml (--set loading.amplitude)", "'loading.amplitude'", "outside (0, inf) Pa"});
+  expect_all(error_of(config_path("quick_uncalibrated.yaml"), {"loading.amplitud=5"}),
              {"(--set loading.amplitud)", "did you mean 'amplitude'"});
 }
 

@@ -16,7 +16,7 @@ namespace {
 std::string write(const std::string& body) {
   const auto p = std::filesystem::path(LIQ_BINARY_DIR) / "study_errors.yaml";
   std::ofstream f(p);
-  f << "name: bad\nbase: " << test::config_path("quick.yaml") << "\n" << body;
+  f << "name: bad\nbase: " << test::config_path("quick_uncalibrated.yaml") << "\n" << body;
   return p.string();
 }
 

@@ -19,7 +19,7 @@ namespace {
 
 ensemble::StudyPlan plan_of(const std::string& body) {
   const auto p = std::filesystem::path(LIQ_BINARY_DIR) / "study_plan.yaml";
-  std::ofstream(p) << "name: plan\nseed: 3\nbase: " << test::config_path("quick.yaml") << "\n" << body;
+  std::ofstream(p) << "name: plan\nseed: 3\nbase: " << test::config_path("quick_uncalibrated.yaml") << "\n" << body;
   return ensemble::make_plan(io::read_study_spec(p.string()));
 }
 
@@ -55,7 +55,7 @@ TEST(StudyPlan, FrequencyEntersTheIdWhenAPartReadsTheClock) {
   std::string mat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string from = "  tangential: {law: coulomb, kappa: 1.0, mu: 0.5}";
   ASSERT_NE(mat.find(from), std::string::npos);
-  for (const char* c : {"quick.yaml", "monotonic_cu.yaml"})
+  for (const char* c : {"quick_uncalibrated.yaml", "monotonic_cu.yaml"})
     fs::copy_file(test::config_path(c), dir / c, fs::copy_options::overwrite_existing);
   auto ids = [&](const std::string& tangential, const std::string& test,
                  const std::string& appended = "") {
@@ -68,7 +68,7 @@ TEST(StudyPlan, FrequencyEntersTheIdWhenAPartReadsTheClock) {
     for (const char* f : {"0.5", "1.0", "2.5"}) {
       const std::string set = cyclic ? std::string("loading.frequency=") + f
                                      : std::string("loading.strain_rate=") + f + "e-4";
-      const fs::path config = dir / (cyclic ? "quick.yaml" : "monotonic_cu.yaml");
+      const fs::path config = dir / (cyclic ? "quick_uncalibrated.yaml" : "monotonic_cu.yaml");
       out.push_back(ensemble::replica_id(io::read_replica_spec(config.string(), {set})));
     }
     return out;
@@ -123,7 +123,7 @@ TEST(StudyPlan, ListedConditionsKeepBaseValues) {
       "conditions:\n  - {loading.amplitude: 20.0e3}\n  - {loading.amplitude: 20.0e3, specimen.relative_density: 0.6}\n");
   ASSERT_EQ(plan.conditions.size(), 2u);
   EXPECT_EQ(plan.conditions[0].values[1].second, "-");
-  EXPECT_DOUBLE_EQ(plan.conditions[0].Dr, 0.4);  // quick.yaml's own value
+  EXPECT_DOUBLE_EQ(plan.conditions[0].Dr, 0.4);  // quick_uncalibrated.yaml's own value
   EXPECT_DOUBLE_EQ(plan.conditions[1].Dr, 0.6);
   // The density target is not a generation input: both start from the same cloud.
   EXPECT_EQ(plan.task(0, 0).seed, plan.task(1, 0).seed);

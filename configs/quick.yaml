@@ -1,0 +1,37 @@
+# Quick replica: a small periodic specimen (600 spheres) of the calibrated silty sand
+# (materials/silty_sand_calibrated.yaml) at the DEM density that stands for the lab's Dr 0.3
+# (DEM Dr 0.6 against the calibration's frozen density limits, e 0.509), consolidated to
+# 100 kPa and loaded with a two-way (seismic-like) sine at constant volume, CSR 0.25.
+# 600 spheres is a smoke-test size: no representative volume has been measured for this
+# material yet (issue 14, item 7), packings at one Dr differ in fabric, and N_L spans a flow on
+# first loading to more than 40 cycles among seeds 1-6. Seed 1 liquefies (ru >= 0.95) in 2.5
+# cycles, ~17 s on one core (~10 s once its packing is in the specimen cache). Sizes are scaled up 17.6x (d50 ~ 2.5 mm) keeping the grading's shape. The quick
+# replica of the uncalibrated material, liquefying within a few cycles, is
+# quick_uncalibrated.yaml (the tests of mechanics use it).
+material: materials/silty_sand_calibrated.yaml
+specimen:
+  geometry: periodic
+  particles: 600
+  size_scale: 17.6
+  relative_density: 0.6     # DEM; the lab's Dr 0.3
+  density_limits: [[0, 0.433897], [0.05, 0.471169], [0.1, 0.508606], [0.2, 0.538264], [0.3, 0.56803],
+                   [0.5, 0.594338], [1, 0.62133]]   # the calibration's frozen [mu_prep, e]
+  seed: 1
+consolidation:
+  sigma3: 100.0e3           # Pa, effective confining stress
+static_shear:
+  q: 0.0                    # Pa, no static deviator (seismic)
+loading:
+  test: cyclic
+  waveform: two_way_sine
+  frequency: 1.0            # Hz
+  amplitude: 50.0e3         # Pa, sigma_d (CSR = sigma_d / 2 sigma'_3c = 0.25)
+  cycles: 40
+time_scaling:
+  periods_T1: 80            # the rate-converged setting of the periodic cell (README, "Loading-rate
+                            # convergence": 80 -> 160 T_1 moves N_L by -2%; 20 T_1, the code's
+                            # default, gives N_L 1.14x [1.09, 1.20] that at 80)
+liquefaction:
+  primary: auto             # two-way wave: ru >= 0.95 or 5% double amplitude
+output:
+  interval: 0.05            # cycles between interval records
