@@ -24,9 +24,15 @@ except ImportError as missing:
     sys.exit(f"report: {missing}: the figures need Debian's python3-numpy, python3-h5py and python3-matplotlib "
              "(bash scripts/setup.sh installs them)")
 
-# Representative specimen sizes and converged loading rates measured per material (bench/rve_size,
-# bench/rate_convergence): none has been measured on a calibrated material yet.
+# Representative specimen sizes and loading-rate convergence measured per material (bench/rve_size,
+# bench/rate_convergence; README, "Loading-rate convergence on the calibrated material").
 MEASURED_SIZE = {}
+MEASURED_RATE = {
+    # material: (the converged periods_T1, what it rests on)
+    "silty_sand_calibrated": (80, "on 32 paired periodic packings (600 spheres, CSR 0.25) halving the rate from 80 to "
+                                  "160 T_1 moved N_L by -2.0% [90% CI -3.2, -0.7]; N_L at 20 T_1 is 1.14x [1.09, 1.20] "
+                                  "that at 80 (bench/rate_convergence; periodic cell only, the cylinder not measured)"),
+}
 
 
 def progress(message):
@@ -92,7 +98,7 @@ def model_status(study):
     """Material (calibrated or as published), loading-rate setting, specimen size against a
     measured representative size, code version: from the replicas' resolved configs."""
     import re
-    materials, rates, sizes = set(), set(), set()
+    materials, rates, sizes, periods, geometries = set(), set(), set(), set(), set()
     for rep in study.replicas.values():
         if rep.status != "ok":
             continue  # a failed replica's particle count may be 0: it says nothing of the specimen
@@ -104,14 +110,26 @@ def model_status(study):
         t = re.search(r"^time_scaling:\n  inertial_bound: (\S+)\n  periods_T1: (\S+)", y, re.M)
         if t:
             rates.add(f"T_sim = {fmt(float(t.group(2)))} T_1, inertial-number bound {fmt(float(t.group(1)))}")
+            periods.add(t.group(2))
         g = re.search(r"^specimen:\n  geometry: (\S+)", y, re.M)
         sizes.add(f"{g.group(1) if g else '?'}, {int(rep.number('particles', 0))} particles")
+        geometries.add(g.group(1) if g else "?")
     rows = []
     for name, file in sorted(materials):
         state = ("calibrated by liq calibrate (its file's header gives the fit)" if name.endswith("_calibrated")
                  else "not calibrated: as published or hand-set")
         rows.append(["material", f"{html.escape(name)} ({html.escape(file)}): {state}"])
-    rows.append(["loading rate", "; ".join(sorted(rates)) or "-"])
+    rate_status = []
+    for n, _ in sorted(materials):
+        if n in MEASURED_RATE:
+            converged, basis = MEASURED_RATE[n]
+            slow = sorted(float(p) for p in periods)
+            verdict = ("rate convergence measured for the periodic cell only" if geometries - {"periodic"} else
+                       f"rate-converged (T_sim >= {converged} T_1)" if slow and slow[0] >= converged else
+                       f"NOT rate-converged: below the {converged} T_1 measured as converged")
+            rate_status.append(f"{verdict}; {basis}")
+    rows.append(["loading rate", ("; ".join(sorted(rates)) or "-") + "; " +
+                 html.escape(rate_status[0] if rate_status else "loading-rate convergence not measured for this material")])
     for s in sorted(sizes):
         known = [MEASURED_SIZE[n] for n, _ in materials if n in MEASURED_SIZE]
         rows.append(["specimen", html.escape(s) + ("; representative size " + known[0] if known else

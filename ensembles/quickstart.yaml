@@ -1,7 +1,8 @@
-# Quick start: the quick replica (600 periodic spheres of loose silty sand, Dr 0.4, two-way
-# seismic-like loading at 1 Hz) at three cyclic stress ratios, on the same four packings each
-# (common random numbers). A few minutes under `mpirun -np 2`; the summary table gives N_L with
-# 95% CIs per CSR and the resistance curve CSR = a N^-b through the three levels.
+# Quick start: the quick replica (600 periodic spheres of the calibrated silty sand at the DEM
+# density that stands for the lab's Dr 0.3, two-way seismic-like loading at 1 Hz) at three
+# cyclic stress ratios, on the same four packings each (common random numbers). A few minutes
+# under `mpirun -np 2`; the summary table gives N_L with 95% CIs per CSR and the resistance
+# curve CSR = a N^-b through the three levels. 600 spheres is a smoke-test size (README).
 name: quickstart
 seed: 2026
 base: ../configs/quick.yaml
@@ -9,4 +10,4 @@ packings: 4
 set:
   loading.cycles: 30          # cycle limit: replicas still standing are right-censored
 factors:
-  loading.amplitude: [30.0e3, 37.5e3, 45.0e3]   # sigma_d, Pa (CSR 0.15, 0.1875, 0.225)
+  loading.amplitude: [40.0e3, 50.0e3, 60.0e3]   # sigma_d, Pa (CSR 0.2, 0.25, 0.3)
