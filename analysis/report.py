@@ -123,9 +123,9 @@ def model_status(study):
     for n, _ in sorted(materials):
         if n in MEASURED_RATE:
             converged, basis = MEASURED_RATE[n]
-            slow = sorted(float(p) for p in periods)
+            fastest = min((float(p) for p in periods), default=0.0)
             verdict = ("rate convergence measured for the periodic cell only" if geometries - {"periodic"} else
-                       f"rate-converged (T_sim >= {converged} T_1)" if slow and slow[0] >= converged else
+                       f"rate-converged (T_sim >= {converged} T_1)" if fastest >= converged else
                        f"NOT rate-converged: below the {converged} T_1 measured as converged")
             rate_status.append(f"{verdict}; {basis}")
     rows.append(["loading rate", ("; ".join(sorted(rates)) or "-") + "; " +

@@ -4,11 +4,11 @@ Reads the study files of bench/rate_convergence/run.sh for successive settings o
 (e.g. periods_T1 1,20 then 20,40 then 40,80), whose packings are the same (one study seed;
 checked by the packing digests), and prints per packing N_L at every level, then for each step
 between neighbouring levels the mean paired d = ln N_L(slower) - ln N_L(faster) with its 90%
-t-interval, and for each two successive steps the paired difference of their d (negative: the
-second step moves N_L more) on the packings where all three levels are uncensored cyclic
-counts (d2 - d1 < 0 with both negative: the second step moves N_L more), and the direct paired
-d from the first level with a full set of pairs to every slower one (the whole change, on one
-set of packings, rather than a sum of steps over different pairs).
+t-interval, and for each two successive steps the paired difference of their d on the packings
+where all three levels are uncensored cyclic counts (with both d negative, d2 - d1 < 0 says the
+second step moves N_L more), and the direct paired d from the first level run on every packing
+to each slower one (the whole change on one set of packings, not a sum of steps over different
+pairs).
 Usage: /usr/bin/python3 trend.py KEY study1.h5 study2.h5 ...
 """
 import math
@@ -16,11 +16,9 @@ import sys
 
 import h5py
 import numpy as np
-from scipy.stats import t as student_t
 
-
-def text(a):
-    return [x.decode() if isinstance(x, bytes) else str(x) for x in a]
+from equivalence import text
+from equivalence import interval as t_interval
 
 
 def read(path, key):
@@ -37,12 +35,9 @@ def read(path, key):
 
 
 def interval(x):
-    n = len(x)
-    m = float(np.mean(x))
-    if n < 2:
-        return m, float("nan"), float("nan"), n
-    h = student_t.ppf(0.95, n - 1) * float(np.std(x, ddof=1)) / math.sqrt(n)
-    return m, m - h, m + h, n
+    if len(x) < 2:
+        return float(np.mean(x)), float("nan"), float("nan"), len(x)
+    return (*t_interval(x, 0.90), len(x))
 
 
 def main():
@@ -72,9 +67,7 @@ def main():
         if x:
             m, lo, hi, n = interval(x)
             print(f"step {a:g} -> {b:g}: mean d {m:+.3f}, 90% CI [{lo:+.3f}, {hi:+.3f}] over {n} packings")
-    base = next((lvl for lvl in levels
-                 if sum(d(pk, lvl, other) is not None for pk in packs for other in levels if other > lvl) > 0
-                 and sum(table.get((lvl, pk)) is not None for pk in packs) == len(packs)), None)
+    base = next((lvl for lvl in levels if all((lvl, pk) in table for pk in packs)), None)
     for c in levels:
         if base is None or c <= base:
             continue
