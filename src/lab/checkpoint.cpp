@@ -142,6 +142,7 @@ void checkpoint_result(dem::StateArchive& a, ReplicaResult& r) {
     a.value(c + "wall_seconds", r.cost[k].wall_seconds);
     a.value(c + "attempts", r.cost[k].attempts);
     a.value(c + "first_step", r.cost[k].first_step);
+    a.text(c + "source", r.cost[k].source);
   }
   a.values("series", r.series);
   a.values("extrema", r.extrema);

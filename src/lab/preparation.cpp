@@ -116,7 +116,8 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
     limits = density_limits(m, sp, s3, spec.cache_dir, &log_line);
     g_log = nullptr;
   }
-  res.cost.push_back({"density limits", limits.measured_steps, seconds_since(t0)});
+  res.cost.push_back({"density limits", limits.measured_steps, seconds_since(t0), 1, 0,
+                      limits.key == "frozen" ? "given" : limits.measured_steps == 0 ? "cached" : ""});
   res.e_min_dem = limits.e_min;
   res.e_max_dem = limits.e_max;
   res.e_min_lab = m.lab_e_min;
@@ -149,7 +150,7 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
   if (sp.preparation != "radius_expansion") restore_material_friction(m, *specimen.cell);
   // Restored: no steps and no attempt spent now (the specimen's own steps are in /stages).
   res.cost.push_back({"preparation", cached ? 0 : specimen.steps, seconds_since(t1),
-                      cached ? 0 : specimen.attempts});
+                      cached ? 0 : specimen.attempts, 0, cached ? "cached" : ""});
   res.d50 = specimen.d50;
   res.mu_prep = specimen.mu_prep;
   res.e_reached = specimen.void_ratio;

@@ -26,6 +26,7 @@ struct StageCost {
   double wall_seconds = 0;  // the loading stage's: the replica's time not in earlier stages
   long attempts = 1;        // preparations made (preparation only; 0: restored from the cache)
   long first_step = 0;      // the system's step count when the stage began (the loading stage's steps)
+  std::string source;       // where a result not computed now came from: "cached", "given" (by the config)
 };
 
 struct ReplicaResult {

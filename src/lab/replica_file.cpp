@@ -135,6 +135,7 @@ void write_replica_file(const std::string& path, const io::ReplicaSpec& spec, co
       g.attr("steps", c.steps);
       g.attr("wall_seconds", c.wall_seconds);
       g.attr("attempts", c.attempts);
+      if (!c.source.empty()) g.attr("source", c.source);
     }
     write_records(root.create_group("series"), res.series);
     write_records(root.create_group("extrema"), res.extrema);
@@ -175,8 +176,11 @@ ReplicaResult read_replica_file(const std::string& path) {
     const io::H5Group cost = root.open_group("cost");
     for (const std::string& name : cost.children()) {
       const io::H5Group g = cost.open_group(name);
-      res.cost.push_back({g.attr_text("stage"), g.attr_long("steps"), g.attr_double("wall_seconds"),
-                          g.attr_long("attempts")});
+      StageCost c{g.attr_text("stage"), g.attr_long("steps"), g.attr_double("wall_seconds"), g.attr_long("attempts"),
+                  0, g.has_attr("source") ? g.attr_text("source") : ""};
+      // files before `source`: a restored preparation was the one with no attempt
+      if (!g.has_attr("source") && c.stage == "preparation" && c.attempts == 0) c.source = "cached";
+      res.cost.push_back(c);
     }
   }
   res.series = read_records(root.open_group("series"));

@@ -11,7 +11,7 @@ bool is_loading(const StageCost& c) { return c.stage == "cyclic loading" || c.st
 }  // namespace
 
 void open_loading_cost(ReplicaResult& r, const std::string& stage, long first_step) {
-  r.cost.push_back({stage, 0, 0, 1, first_step});
+  r.cost.push_back({stage, 0, 0, 1, first_step, {}});
 }
 
 void close_loading_cost(ReplicaResult& r, long last_step) {
@@ -33,10 +33,10 @@ std::string cost_line(const ReplicaResult& r) {
     char b[160];
     std::snprintf(b, sizeof b, "%s %s %ld steps %.1f s", k ? "," : "", c.stage.c_str(), c.steps, c.wall_seconds);
     s += b;
-    if (c.stage == "density limits" && c.steps == 0) s += " (cached)";
-    if (c.stage == "preparation")
-      s += c.attempts == 0 ? " (cached)"
-                           : " (" + std::to_string(c.attempts) + (c.attempts == 1 ? " attempt)" : " attempts)");
+    if (!c.source.empty())
+      s += " (" + c.source + ")";
+    else if (c.stage == "preparation")
+      s += " (" + std::to_string(c.attempts) + (c.attempts == 1 ? " attempt)" : " attempts)");
     steps += c.steps;
   }
   char b[96];

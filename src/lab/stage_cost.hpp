@@ -22,7 +22,7 @@ void timed_stage(ReplicaResult& r, const std::string& stage, const dem::System& 
   const long s0 = sys.steps();
   const auto t0 = CostClock::now();
   f();
-  r.cost.push_back({stage, sys.steps() - s0, seconds_since(t0), 1, s0});
+  r.cost.push_back({stage, sys.steps() - s0, seconds_since(t0), 1, s0, {}});
 }
 
 // The loading stage outlives a checkpoint: opened when loading starts (its first step kept),

@@ -246,6 +246,13 @@ TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
   EXPECT_NE(run.stdout_text.find("cost: density limits " + std::to_string(cost[0].steps) + " steps"), std::string::npos)
       << run.stdout_text;
   EXPECT_EQ(cost[0].steps, 0) << "limits given in the config are not measured";
+  EXPECT_EQ(cost[0].source, "given") << "given by the config, not restored from the cache";
+  {
+    const std::size_t at = run.stdout_text.find("cost: density limits");
+    ASSERT_NE(at, std::string::npos) << run.stdout_text;
+    const std::string item = run.stdout_text.substr(at, run.stdout_text.find(',', at) - at);
+    EXPECT_NE(item.find(" (given)"), std::string::npos) << item;
+  }
   EXPECT_EQ(cost[0].steps == 0, run.stdout_text.find("density limits: mu_prep") == std::string::npos)
       << "measured now exactly when the log shows the measurement";
   EXPECT_NE(run.stdout_text.find("cyclic loading " + std::to_string(cost.back().steps) + " steps"), std::string::npos)
