@@ -14,7 +14,9 @@ one censored (it lasted longer) or one flowed (it failed sooner) counts for its 
 mean over the pairs whose faster N_L lies in [5, 30] cycles (the issue's window, where a
 half-cycle step of N_L is below the margin's scale), and steps and wall seconds per cycle of
 each setting's cyclic stage.
-Usage: /usr/bin/python3 equivalence.py study.h5 KEY [margin] [looks]
+KEY may be several keys, comma-separated, that the two conditions change together (each
+setting then reads `key=value ...`).
+Usage: /usr/bin/python3 equivalence.py study.h5 KEY[,KEY...] [margin] [looks]
 """
 import math
 import sys
@@ -42,7 +44,9 @@ def main():
     looks = int(sys.argv[4]) if len(sys.argv) > 4 else 1
     level = 1 - 0.1 / looks
     f = h5py.File(path, "r")
-    levels = text(f["conditions/values"][key][()])
+    columns = [text(f["conditions/values"][k][()]) for k in key.split(",")]
+    levels = columns[0] if len(columns) == 1 else [
+        " ".join(f"{k}={c[j]}" for k, c in zip(key.split(","), columns)) for j in range(len(columns[0]))]
     if len(levels) != 2:
         sys.exit(f"{path}: expected 2 conditions differing in {key}, found {len(levels)}")
     t = f["replica_table"]
