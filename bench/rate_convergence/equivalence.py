@@ -13,7 +13,7 @@ is conditional on both liquefying). Their direction is known, though, and enters
 one censored (it lasted longer) or one flowed (it failed sooner) counts for its side. Also the
 mean over the pairs whose faster N_L lies in [5, 30] cycles (the issue's window, where a
 half-cycle step of N_L is below the margin's scale), and steps and wall seconds per cycle of
-each setting's cyclic stage.
+each setting's cyclic stage, and in all (a long-lived replica weighs by its cycles there).
 KEY may be several keys, comma-separated, that the two conditions change together (each
 setting then reads `key=value ...`).
 Usage: /usr/bin/python3 equivalence.py study.h5 KEY[,KEY...] [margin] [looks]
@@ -94,7 +94,7 @@ def main():
     for n in notes:
         print("  " + n)
     for c, lvl in enumerate(levels):
-        spc, wpc = [], []
+        spc, wpc, steps, wall = [], [], 0, 0.0
         for k in range(len(ids)):
             if int(cond[k]) != c or status[k] != "ok":
                 continue
@@ -105,10 +105,12 @@ def main():
                 # restored for the other setting, so the whole replica's would not compare
                 cyc = g["cost"]["05_cyclic_loading"].attrs
                 spc.append(cyc["steps"] / r["cycles_run"])
+                steps += cyc["steps"]
+                wall += cyc["wall_seconds"]
                 wpc.append(cyc["wall_seconds"] / r["cycles_run"])
         if spc:
-            print(f"  {key} = {lvl}: {np.mean(spc):.0f} steps per cycle, {np.mean(wpc):.2f} s per cycle "
-                  f"(cyclic stage / cycles run; {len(spc)} replicas)")
+            print(f"  {lvl if ',' in key else f'{key} = {lvl}'}: {np.mean(spc):.0f} steps per cycle, {np.mean(wpc):.2f} s per cycle "
+                  f"(cyclic stage / cycles run; {len(spc)} replicas); in all {steps:.4g} steps, {wall:.0f} s")
     # N_L moves in steps of about half a cycle (ru peaks as q passes 0), so most pairs tie and a
     # few move by a step: the sign of those that move says whether the change is systematic,
     # whatever the heavy tail does to the t-interval (two-sided sign test, ties dropped).
