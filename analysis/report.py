@@ -28,14 +28,11 @@ except ImportError as missing:
 # bench/rate_convergence; README, "Loading-rate convergence on the calibrated material").
 MEASURED_SIZE = {}
 MEASURED_RATE = {
-    # material: (the converged periods_T1, what it rests on,
-    #            the adaptive clock shown equivalent to it: (inertial bound at most, periods_T1 at least), or None)
+    # material: (the converged periods_T1, what it rests on)
     "silty_sand_calibrated": (80, "on 32 paired periodic packings (600 spheres, CSR 0.25) halving the rate from 80 to "
                                   "160 T_1 moved N_L by -2.0% [90% CI -3.2, -0.7]; N_L at 20 T_1 is 1.14x [1.09, 1.20] "
-                                  "that at 80; the adaptive clock (inertial bound 2e-4, 20 T_1 floor) gives N_L within "
-                                  "-2.3% [-4.4, -0.2] of 80 T_1 on the same packings (bench/rate_convergence; periodic "
-                                  "cell only, the cylinder not measured)",
-                              (2e-4, 20)),
+                                  "that at 80; the adaptive clock (inertial bound 2e-4) is not shown equivalent to 80 T_1 "
+                                  "(bench/rate_convergence; periodic cell only, the cylinder not measured)"),
 }
 
 
@@ -114,7 +111,7 @@ def model_status(study):
         t = re.search(r"^time_scaling:\n  inertial_bound: (\S+)\n  periods_T1: (\S+)", y, re.M)
         if t:
             rates.add(f"T_sim = {fmt(float(t.group(2)))} T_1, inertial-number bound {fmt(float(t.group(1)))}")
-            periods.add((float(t.group(2)), float(t.group(1))))
+            periods.add(t.group(2))
         g = re.search(r"^specimen:\n  geometry: (\S+)", y, re.M)
         sizes.add(f"{g.group(1) if g else '?'}, {int(rep.number('particles', 0))} particles")
         geometries.add(g.group(1) if g else "?")
@@ -126,14 +123,10 @@ def model_status(study):
     rate_status = []
     for n, _ in sorted(materials):
         if n in MEASURED_RATE:
-            converged, basis, adaptive = MEASURED_RATE[n]
-            fixed = bool(periods) and all(p >= converged for p, _ in periods)
-            equivalent = bool(periods) and adaptive is not None and all(
-                p >= converged or (b <= adaptive[0] and p >= adaptive[1]) for p, b in periods)
+            converged, basis = MEASURED_RATE[n]
+            fastest = min((float(p) for p in periods), default=0.0)
             verdict = ("rate convergence measured for the periodic cell only" if geometries - {"periodic"} else
-                       f"rate-converged (T_sim >= {converged} T_1)" if fixed else
-                       f"rate-converged by the adaptive clock (inertial bound <= {adaptive[0]:g}, T_sim >= "
-                       f"{adaptive[1]:g} T_1)" if equivalent else
+                       f"rate-converged (T_sim >= {converged} T_1)" if fastest >= converged else
                        f"NOT rate-converged: below the {converged} T_1 measured as converged")
             rate_status.append(f"{verdict}; {basis}")
     rows.append(["loading rate", ("; ".join(sorted(rates)) or "-") + "; " +

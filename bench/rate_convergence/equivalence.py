@@ -4,7 +4,8 @@ Reads a study file with two conditions that differ only in KEY (listed in /condi
 the first the faster setting), pairs their replicas by packing, and tests
 d = ln N_L(slow) - ln N_L(fast) by two one-sided tests: equivalent when the t-interval of mean d
 lies inside [-margin, margin] (margin 0.05: N_L within 5%), different when it lies outside,
-undecided otherwise (exit 3: add packings). The interval is 90% for one look; with K looks
+undecided otherwise (exit 3: add packings); a BCa bootstrap interval of the mean at the same
+level must give the same verdict (else undecided: the heavy tail decides). The interval is 90% for one look; with K looks
 (packings added until it decides) each look's is 1 - 0.1/K (Bonferroni: 97.5% at 4), so that
 stopping at an early, lucky look keeps the 5% error per side.
 The mean is over pairs where both replicas liquefied cyclically: a flow on first loading is not
@@ -23,7 +24,7 @@ import sys
 
 import h5py
 import numpy as np
-from scipy.stats import binomtest
+from scipy.stats import binomtest, bootstrap
 from scipy.stats import t as student_t
 
 
@@ -127,9 +128,21 @@ def main():
         print(f"undecided: {n} usable pairs")
         sys.exit(3)
     m, lo, hi = interval(d, level)
-    verdict = ("equivalent" if -margin < lo and hi < margin else
-               "different" if hi < -margin or lo > margin else "undecided")
+    # d is mostly ties and a few half-cycle steps, one of them often far out: the t-interval's
+    # coverage rests on a normality these data lack, so a BCa bootstrap interval at the same
+    # level must agree before either verdict is read (the stricter of the two counts).
+    b = bootstrap((np.asarray(d),), np.mean, confidence_level=level, method="BCa", n_resamples=20000,
+                  random_state=np.random.default_rng(1))
+    blo, bhi = float(b.confidence_interval.low), float(b.confidence_interval.high)
+
+    def judge(a, z):
+        return ("equivalent" if -margin < a and z < margin else
+                "different" if z < -margin or a > margin else "undecided")
+
+    verdict_t, verdict_b = judge(lo, hi), judge(blo, bhi)
+    verdict = verdict_t if verdict_t == verdict_b else "undecided"
     print(f"mean paired ln N_L ratio ({levels[1]} vs {levels[0]}) {m:+.3f}, {pct} CI [{lo:+.3f}, {hi:+.3f}] "
+          f"(t: {verdict_t}), BCa bootstrap [{blo:+.3f}, {bhi:+.3f}] ({verdict_b}), "
           f"over {n} pairs (margin +-{margin}{f', {looks} looks' if looks > 1 else ''}): {verdict}")
     sys.exit(3 if verdict == "undecided" else 0)
 
