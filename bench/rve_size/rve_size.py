@@ -275,7 +275,7 @@ def draw(sizes, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(5.5, 4))
+    fig, (ax, ax2, ax3) = plt.subplots(1, 3, figsize=(12, 3.8), gridspec_kw={"width_ratios": [1.3, 1, 1]})
     rng = np.random.default_rng(0)
     for d in sizes:
         n = d["particles"][0]
@@ -290,7 +290,33 @@ def draw(sizes, path):
     ax.set_yscale("log")
     ax.set_xlabel("periodic specimen size (spheres)")
     ax.set_ylabel("cycles to liquefaction N_L")
-    ax.set_title(f"CSR {sizes[0]['csr']:.3g}: replicas (triangles censored), median with 95% CI", fontsize=9)
+    ax.set_title(f"N_L at CSR {sizes[0]['csr']:.3g}: replicas (triangles censored at {sizes[0]['limit']:.0f}),\n"
+                 "censored median with 95% CI", fontsize=9)
+    # r_u after 5 cycles: the spread between packings, which the size should narrow
+    n_all = [d["particles"][0] for d in sizes]
+    for d in sizes:
+        ru = d["ru5"][~np.isnan(d["ru5"])]
+        ax2.scatter(d["particles"][0] * np.exp(rng.uniform(-0.08, 0.08, len(ru))), ru, s=12, color="0.55")
+        if len(ru):
+            m, lo, hi = median_interval(ru)
+            ax2.errorbar([d["particles"][0]], [m], yerr=[[m - lo], [hi - m]], fmt="o", color="C1", capsize=4, zorder=3)
+    ax2.set_xscale("log")
+    ax2.set_xlabel("periodic specimen size (spheres)")
+    ax2.set_ylabel(f"r_u after {sizes[0]['at']:g} cycles")
+    ax2.set_title("r_u after 5 cycles (a replica that stopped\nbefore: its last r_u), median with 95% CI", fontsize=9)
+    # what a replica costs: wall time per replica (median) and per cycle
+    ax3.plot(n_all, [d["wall"] / 60 for d in sizes], "o-", color="C2", label="per replica (median)")
+    ax3.plot(n_all, [d["spcs"] / 60 for d in sizes], "s--", color="C3", label="per cycle (mean)")
+    ax3.set_xscale("log")
+    ax3.set_yscale("log")
+    ax3.set_xlabel("periodic specimen size (spheres)")
+    ax3.set_ylabel("wall minutes on one core")
+    ax3.set_title("cost", fontsize=9)
+    ax3.legend(fontsize=8)
+    for a in (ax, ax2, ax3):
+        a.set_xticks(n_all)
+        a.set_xticklabels([str(n) for n in n_all])
+        a.minorticks_off()
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     print(f"figure: {path}")
