@@ -4,9 +4,10 @@ Each file holds one cyclic condition on independent packings of one periodic siz
   * the median N_L: the study summary's censored-lognormal estimate and 95% CI (/summary/conditions/N_L);
   * sigma of ln N_L between packings: the censored normal MLE, with the exact chi-square
     interval when nothing is censored and the profile-likelihood interval otherwise;
-  * ru after 5 cycles: the median over packings with its distribution-free (order statistic)
-    95% CI; a replica that stopped (liquefied) before cycle 5 counts with its last ru, which
-    keeps its rank at the top;
+  * ru at cycle 5 (q = 0: no swing of the total stress in it), interpolated between the records
+    on either side: the median over packings with its distribution-free (order statistic) 95% CI;
+    a replica liquefied by cycle 5 ranks above every one still standing ("liquefied" when the
+    median or a bound falls among them);
   * the cost: median wall seconds per replica, steps and seconds per cycle.
 Then each size's median against the largest size's, exp(mu_a - mu_b), by the two-sample
 profile likelihood of the censored normals (independent packings, a sigma each; Welch's t when
@@ -17,6 +18,9 @@ simulation: `rve_size.py --coverage` prints their coverage.
 A replica that flowed on first loading (liquefied before the load first reversed) is no cyclic
 count: kept out of the N_L figures, as in the study summary, and its fraction given with its
 Clopper-Pearson 95% CI (it is a size effect of its own). Failed replicas are excluded and counted.
+Post hoc (found after the 600 and 2000 studies ran, so not the size rule): ln N_L against the
+preparation friction mu_prep that brought each packing to the target void ratio, and the size
+ratio at equal mu_prep (adjusted_ratio).
 The cost is from each replica's /cost: its wall time without the density limits (measured once
 per material and size, then cached) and its preparation's share of the steps.
 Usage: /usr/bin/python3 rve_size.py rve_600.h5 rve_2000.h5 ... [--figure out.png]
@@ -202,18 +206,17 @@ def read_size(path):
             # seconds per cycle of the loading itself (the older files: the whole replica's)
             spcs.append(float(loading[0]["wall_seconds"]) / float(r["cycles_run"]) if loading
                         else float(r["seconds_per_cycle"]))
-        cyc, ru = g["series/cycle"][()], g["series/ru"][()]
-        upto = np.nonzero(cyc <= at + 1e-9)[0]
-        if len(upto) == 0:
-            ru5.append(math.nan)
-            continue
-        if cyc[-1] < at - 1e-9:
+        if r["liquefied"] and r["N_L"] <= at:
             before5 += 1
-        ru5.append(float(ru[upto[-1]]))
+            ru5.append(math.inf)  # liquefied by then: above every r_u of a replica still standing
+            continue
+        cyc, ru = g["series/cycle"][()], g["series/ru"][()]
+        ru5.append(float(np.interp(at, cyc, ru)) if cyc[0] <= at <= cyc[-1] else math.nan)
+    mu_prep = [float(f["replicas"][ids[k]]["result"].attrs["mu_prep"]) for k in cyclic]
     s = f["summary/conditions"]
     return {
         "path": path, "particles": sorted(particles), "n": len(ids), "failed": len(ids) - len(ok),
-        "y": np.log(NL), "c": cens, "flow": flow, "ok": len(ok), "NL": NL,
+        "y": np.log(NL), "c": cens, "flow": flow, "ok": len(ok), "NL": NL, "mu_prep": np.array(mu_prep),
         "prep": float(np.mean(prep)) if prep else math.nan,
         "median": (float(s["N_L"][0]), float(s["N_L_lo"][0]), float(s["N_L_hi"][0])),
         "method": text(s["method"][()])[0], "ru5": np.array(ru5), "before5": before5,
@@ -227,6 +230,51 @@ def fmt(v, lo, hi, p=3):
     return f"{v:.{p}g} [{lo:.{p}g}, {hi:.{p}g}]"
 
 
+def fmt_ru(v, lo, hi):
+    f = [x if isinstance(x, str) else f"{x:.2g}" for x in (v, lo, hi)]
+    return f"{f[0]} [{f[1]}, {f[2]}]"
+
+
+def adjusted_ratio(sizes, level=0.90):
+    """Post hoc: ln N_L = a_size + b mu_prep + e, e ~ N(0, s^2) censored at the limit (one b and one s
+    for all sizes), fitted by maximum likelihood. Returns b, s, the R^2 of mu_prep within each size
+    (liquefied replicas), and exp(a_small - a_largest) for each smaller size with its Wald interval:
+    the size effect at equal preparation friction. Valid only if the friction's spread is not itself
+    a size effect."""
+    k = len(sizes)
+    y = np.concatenate([d["y"] for d in sizes])
+    c = np.concatenate([d["c"] for d in sizes])
+    x = np.concatenate([d["mu_prep"] for d in sizes])
+    g = np.concatenate([np.full(len(d["y"]), j) for j, d in enumerate(sizes)])
+
+    def nll(th):
+        mu = th[g] + th[k] * x
+        return -loglik(y, c, mu, math.exp(th[k + 1]))
+
+    th0 = np.array([float(np.mean(d["y"])) for d in sizes] + [0.0, 0.0])
+    th = minimize(nll, th0, method="Nelder-Mead", options={"maxiter": 20000, "xatol": 1e-8, "fatol": 1e-10}).x
+    th = minimize(nll, th, method="BFGS").x
+    h = 1e-4  # central-difference Hessian of the negative log-likelihood
+    n = len(th)
+    H = np.zeros((n, n))
+    for i in range(n):
+        for j in range(n):
+            e_i, e_j = np.eye(n)[i] * h, np.eye(n)[j] * h
+            H[i, j] = (nll(th + e_i + e_j) - nll(th + e_i - e_j) - nll(th - e_i + e_j) + nll(th - e_i - e_j)) / (4 * h * h)
+    cov = np.linalg.inv(H)
+    z = norm.ppf(0.5 + level / 2)
+    ratios = []
+    for j in range(k - 1):
+        dlt = th[j] - th[k - 1]
+        se = math.sqrt(cov[j, j] + cov[k - 1, k - 1] - 2 * cov[j, k - 1])
+        ratios.append((sizes[j]["particles"][0], math.exp(dlt), math.exp(dlt - z * se), math.exp(dlt + z * se)))
+    r2 = []
+    for d in sizes:
+        m = ~d["c"]
+        r2.append(float(np.corrcoef(d["mu_prep"][m], d["y"][m])[0, 1] ** 2) if m.sum() > 2 else math.nan)
+    return th[k], math.exp(th[k + 1]), r2, ratios
+
+
 def report(paths, figure):
     sizes = sorted((read_size(p) for p in paths), key=lambda d: d["particles"][0])
     for d in sizes:
@@ -235,14 +283,15 @@ def report(paths, figure):
     at = sizes[0]["at"]
     print(f"condition: CSR {sizes[0]['csr']:.4g}, cycle limit {sizes[0]['limit']:.0f}")
     print("size | packings ok (failed) | liquefied / censored / flow on first load | median N_L [95% CI] (method) "
-          f"| sigma ln N_L [95% CI] | ru after {at:g} cycles, median [95% CI] (stopped before) "
+          f"| sigma ln N_L [95% CI] | ru at cycle {at:g} (q = 0), median [95% CI] (liquefied by then) "
           "| flow fraction [95% CI] | wall s per replica (no density limits) | preparation's share of steps "
           "| steps per cycle | s per cycle")
     for d in sizes:
         s = sigma_interval(d["y"], d["c"])
         r = median_interval(d["ru5"][~np.isnan(d["ru5"])])
+        r = tuple("liquefied" if math.isinf(v) else v for v in r)
         print(f"{d['particles'][0]} | {d['ok']} ({d['failed']}) | {int(np.sum(~d['c']))} / {int(np.sum(d['c']))} / "
-              f"{d['flow']} | {fmt(*d['median'])} ({d['method']}) | {fmt(*s)} | {fmt(*r, p=2)} ({d['before5']}) | "
+              f"{d['flow']} | {fmt(*d['median'])} ({d['method']}) | {fmt(*s)} | {fmt_ru(*r)} ({d['before5']}) | "
               f"{fmt(*flow_interval(d['flow'], d['ok']), p=2)} | {d['wall']:.0f} | {d['prep']:.0%} | {d['spc']:.0f} | "
               f"{d['spcs']:.2f}")
     big = sizes[-1]
@@ -261,6 +310,15 @@ def report(paths, figure):
               f"{verdict}")
         if verdict == "within 15%" and chosen is None:
             chosen = d["particles"][0]
+    if len(sizes) >= 2:
+        b, sd, r2, ratios = adjusted_ratio(sizes)
+        print(f"post hoc, at equal preparation friction (ln N_L = a_size + b mu_prep, censored normal, one b and "
+              f"sigma): b {b:.1f}, residual sigma {sd:.2f}; R^2 of mu_prep within each size (liquefied): "
+              + ", ".join(f"{d['particles'][0]} {v:.2f}" for d, v in zip(sizes, r2))
+              + "; mu_prep mean / sd: " + ", ".join(f"{d['particles'][0]} {np.mean(d['mu_prep']):.4f} / "
+                                                     f"{np.std(d['mu_prep'], ddof=1):.4f}" for d in sizes))
+        for n, r, lo, hi in ratios:
+            print(f"  {n} against {big['particles'][0]} at equal mu_prep: {r:.3f}, 90% [{lo:.3f}, {hi:.3f}] (Wald)")
     if len(sizes) < 2:
         print("representative size: one size only, nothing to compare")
     elif chosen is not None:
@@ -275,7 +333,7 @@ def draw(sizes, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (ax, ax2, ax3) = plt.subplots(1, 3, figsize=(12, 3.8), gridspec_kw={"width_ratios": [1.3, 1, 1]})
+    fig, (ax, ax2, ax4, ax3) = plt.subplots(1, 4, figsize=(16, 3.8), gridspec_kw={"width_ratios": [1.3, 1, 1.2, 1]})
     rng = np.random.default_rng(0)
     for d in sizes:
         n = d["particles"][0]
@@ -294,16 +352,30 @@ def draw(sizes, path):
                  "censored median with 95% CI", fontsize=9)
     # r_u after 5 cycles: the spread between packings, which the size should narrow
     n_all = [d["particles"][0] for d in sizes]
+    top = 1.08  # where a replica liquefied by cycle 5 is drawn
     for d in sizes:
         ru = d["ru5"][~np.isnan(d["ru5"])]
-        ax2.scatter(d["particles"][0] * np.exp(rng.uniform(-0.08, 0.08, len(ru))), ru, s=12, color="0.55")
+        x = d["particles"][0] * np.exp(rng.uniform(-0.08, 0.08, len(ru)))
+        ax2.scatter(x[np.isfinite(ru)], ru[np.isfinite(ru)], s=12, color="0.55")
+        ax2.scatter(x[np.isinf(ru)], np.full(int(np.isinf(ru).sum()), top), marker="x", s=14, color="0.35")
         if len(ru):
-            m, lo, hi = median_interval(ru)
+            m, lo, hi = (min(v, top) for v in median_interval(ru))
             ax2.errorbar([d["particles"][0]], [m], yerr=[[m - lo], [hi - m]], fmt="o", color="C1", capsize=4, zorder=3)
+    ax2.axhline(1.0, color="0.8", lw=0.8)
     ax2.set_xscale("log")
     ax2.set_xlabel("periodic specimen size (spheres)")
-    ax2.set_ylabel(f"r_u after {sizes[0]['at']:g} cycles")
-    ax2.set_title("r_u after 5 cycles (a replica that stopped\nbefore: its last r_u), median with 95% CI", fontsize=9)
+    ax2.set_ylabel(f"r_u at cycle {sizes[0]['at']:g} (q = 0)")
+    ax2.set_title("r_u at cycle 5 (crosses: liquefied by then),\nmedian with 95% CI", fontsize=9)
+    # what the packings differ in: the preparation friction that reached the target void ratio
+    for j, d in enumerate(sizes):
+        ev = ~d["c"]
+        ax4.scatter(d["mu_prep"][ev], d["NL"][ev], s=14, color=f"C{j}", label=f"{d['particles'][0]} spheres")
+        ax4.scatter(d["mu_prep"][d["c"]], d["NL"][d["c"]], marker="^", s=20, color=f"C{j}")
+    ax4.set_yscale("log")
+    ax4.set_xlabel("preparation friction mu_prep (reaches the target e)")
+    ax4.set_ylabel("cycles to liquefaction N_L")
+    ax4.set_title("N_L against the preparation friction\n(post hoc; triangles censored)", fontsize=9)
+    ax4.legend(fontsize=8)
     # what a replica costs: wall time per replica (median) and per cycle
     ax3.plot(n_all, [d["wall"] / 60 for d in sizes], "o-", color="C2", label="per replica (median)")
     ax3.plot(n_all, [d["spcs"] / 60 for d in sizes], "s--", color="C3", label="per cycle (mean)")
