@@ -310,8 +310,19 @@ def report(paths, figure):
               f"{verdict}")
         if verdict == "within 15%" and chosen is None:
             chosen = d["particles"][0]
-    if len(sizes) >= 2:
-        b, sd, r2, ratios = adjusted_ratio(sizes)
+    fit = None
+    if len(sizes) >= 2 and all(np.sum(~d["c"]) >= 3 for d in sizes):
+        try:
+            fit = adjusted_ratio(sizes)
+        except (np.linalg.LinAlgError, ValueError, OverflowError):
+            fit = None
+        if fit is not None and not all(math.isfinite(v) for _, r, lo, hi in fit[3] for v in (r, lo, hi)):
+            fit = None
+    if len(sizes) >= 2 and fit is None:
+        print("post hoc, at equal preparation friction: no fit (fewer than 3 liquefied replicas at a size, or a "
+              "singular likelihood)")
+    if fit is not None:
+        b, sd, r2, ratios = fit
         print(f"post hoc, at equal preparation friction (ln N_L = a_size + b mu_prep, censored normal, one b and "
               f"sigma): b {b:.1f}, residual sigma {sd:.2f}; R^2 of mu_prep within each size (liquefied): "
               + ", ".join(f"{d['particles'][0]} {v:.2f}" for d, v in zip(sizes, r2))
