@@ -13,8 +13,9 @@
 # periodic cell needs the T_1 bound once the inertial bound holds (at 1 T_1 the inertial bound
 # sets T_sim), or time_scaling.inertial_bound=1e-3,5e-4. Several KEY=FAST,SLOW change their keys
 # together (two listed conditions, not a grid): e.g. time_scaling.periods_T1=20,80
-# time_scaling.inertial_bound=2.5e-4,1e-3 sets the adaptive clock (a fast base slowed wherever the
-# inertial number passes a lower bound) against the fixed converged one.
+# time_scaling.inertial_bound=2e-4,1e-3 sets the adaptive clock (a fast base, here T_I of the lower
+# bound, slowed wherever the inertial number passes it) against the fixed converged one (README:
+# not shown equivalent).
 # CI runs `bash bench/rate_convergence/run.sh configs/quick.yaml 50e3 4 2` (reduced but real).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
