@@ -1,15 +1,19 @@
 # Table 2, test 5 of the seed paper: train load, 100 kPa + 30 kPa static, sigma_d 15 kPa at 2.5 Hz.
-# Paper-scale cylinder (70 x 140 mm, plates and a lateral wall), loose (Dr 0.3 as the lab's
-# wet-tamped specimens), sizes scaled 35x (d50 ~ 5 mm, D/d50 = 14, ~12k particles) keeping the grading.
+# Paper-scale cylinder (70 x 140 mm, plates and a lateral wall), sizes scaled 35x (d50 ~ 5 mm,
+# D/d50 = 14, ~12k particles) keeping the grading. The calibrated material at the DEM density that
+# stands for the lab's Dr 0.3 (wet-tamped): DEM Dr 0.6 against the calibration's frozen limits, e 0.509,
+# measured in the core cylinder (3 d50 clear of the walls), as in a periodic cell.
 # Consolidated isotropically to 100 kPa; the static deviator is applied drained (the usual lab
 # practice; set static_shear.drainage: undrained for the paper's PFC variant).
-material: ../materials/silty_sand_modulus.yaml
+material: ../materials/silty_sand_calibrated.yaml
 specimen:
   geometry: cylinder
   diameter: 0.070           # m
   height: 0.140             # m
   size_scale: 35
-  relative_density: 0.3
+  relative_density: 0.6     # DEM; the lab's Dr 0.3
+  density_limits: [[0, 0.433897], [0.05, 0.471169], [0.1, 0.508606], [0.2, 0.538264], [0.3, 0.56803],
+                   [0.5, 0.594338], [1, 0.62133]]   # the calibration's frozen [mu_prep, e]
   seed: 1
 consolidation:
   sigma3: 100.0e3           # Pa

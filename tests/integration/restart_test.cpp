@@ -229,7 +229,7 @@ TEST(RestartVariants, EachEffectLawAndGeometryResumesToTheSameBits) {
       {"rolling", "quick_uncalibrated.yaml", with({"material.contact.rolling={law: rrlinear, mu_r: 0.3}"}), "0.5"},
       {"rate_friction", "quick_uncalibrated.yaml",
        with({"material.contact.tangential={law: rate_friction, kappa: 1.0, mu: 0.5, a: 0.02}"}), "0.5"},
-      {"cylinder", "table2/1.yaml",
+      {"cylinder", "cylinder_uncalibrated.yaml",
        {"specimen.diameter=0.070", "specimen.height=0.070", "specimen.size_scale=41",
         "specimen.relative_density=0.3", "loading.cycles=1", "output.vtk_cycles=[]"},
        "0.25"},

@@ -12,7 +12,10 @@ TEST(Consolidation, CylinderReachesStressAndDensity) {
   // at one preparation friction, which is why the preparation corrects its friction per seed.
   // H = D is the most core per particle at this cost (core volume ~ (D/2 - 3)^2 (H - 6) for
   // D^2 H particles); the paper's 70 x 140 mm cylinder at D/d50 = 14 has a core 4 d50 by 22 d50.
-  check_seeds("table2/1.yaml", {"specimen.diameter=0.070", "specimen.height=0.070", "specimen.size_scale=41"});
+  // The mechanics are the servo's and the walls', so the material stays the uncalibrated one these
+  // figures were measured with (configs/cylinder_uncalibrated.yaml; table2/ ships the calibrated one).
+  check_seeds("cylinder_uncalibrated.yaml", {"specimen.diameter=0.070", "specimen.height=0.070",
+                                             "specimen.size_scale=41"});
 }
 
 }  // namespace

@@ -32,7 +32,9 @@ namespace liq::test {
 namespace {
 
 TEST(LoadingFidelity, CylinderDeliversEveryPeakAndTroughUpToLiquefaction) {
-  const auto spec = lab_spec("table2/1.yaml", {"specimen.diameter=0.070", "specimen.height=0.070",
+  // The uncalibrated material (table2/ ships the calibrated one): its liquefaction in 8 cycles at this
+  // load was measured; the check is the servo's, not the material's.
+  const auto spec = lab_spec("cylinder_uncalibrated.yaml", {"specimen.diameter=0.070", "specimen.height=0.070",
                                                "specimen.size_scale=41", "specimen.relative_density=0.3",
                                                "static_shear.q=0.0", "loading.waveform=two_way_sine",
                                                "loading.amplitude=50.0e3", "loading.cycles=8",
