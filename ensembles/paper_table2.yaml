@@ -2,7 +2,8 @@
 # spheres, configs/table2/), each on the same packings. Tests 1-3 share everything but
 # sigma_d, so they make one resistance curve (biased train wave, q_s/sigma'_3c = 0.3, Dr 0.3,
 # 1 Hz); 4-5 vary the frequency, 6 is the two-way seismic reference (never pooled with train
-# loads). Cost: ~180 s per cycle per replica on one core and up to 500 cycles: a cluster job,
+# loads). Cost with the calibrated material: 682,534 steps, ~10 min per cycle per replica on one
+# core at 20 T_1 (measured: bench/train_loads/cylinders.sh) and up to 500 cycles: a cluster job,
 #   mpirun -np 64 liq ensemble ensembles/paper_table2.yaml -o table2.h5
 # (identical resolved inputs run once: tests 2, 4 and 5 differ only in the physical frequency,
 # which the time-scaled DEM does not see, so they are computed once and reported three times).

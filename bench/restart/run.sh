@@ -4,10 +4,11 @@
 # resumed; their result lines and every record must be the same bits. Prints the checkpoint's
 # size and write time and the replica's particles.
 # Usage: bash bench/restart/run.sh [config] [cycle limit] [key=value...]; default
-# configs/table2/1.yaml (the paper-scale cylinder, ~12k spheres, ~4 min per cycle on one core;
-# its density limits take ~35 min once if not cached), 3 cycles and a two-way load of 10 kPa
-# without static deviator (table2/1's own load makes today's DEM material flow at cycle 0.63,
-# before a first checkpoint: issue 14): about 25 min, the two runs side by side on 2 cores.
+# configs/table2/1.yaml (the paper-scale cylinder of the calibrated material, 12,688 spheres,
+# its density limits frozen in the config; a preparation of ~11 min, then ~4 min per cycle on one
+# core at 20 T_1 without a static deviator), 3 cycles and a two-way load of 10 kPa without static
+# deviator (a load that stands to the first checkpoint): about 25 min, the two runs side by
+# side on 2 cores (README's figures were measured with the uncalibrated material).
 # CI runs `bash bench/restart/run.sh configs/quick.yaml 3` (600 spheres, a reduced but real run).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
