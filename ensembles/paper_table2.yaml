@@ -1,6 +1,6 @@
 # The seed paper's six Table 2 conditions on the paper-scale cylinder (70 x 140 mm, ~12k
 # spheres, configs/table2/), each on the same packings. Tests 1-3 share everything but
-# sigma_d, so they make one resistance curve (biased train wave, q_s/sigma'_3c = 0.3, Dr 0.3,
+# sigma_d, so they make one resistance curve (biased train wave, q_s/sigma'_3c = 0.3, the lab's Dr 0.3 as DEM Dr 0.6,
 # 1 Hz); 4-5 vary the frequency, 6 is the two-way seismic reference (never pooled with train
 # loads). Cost with the calibrated material: 682,534 steps, ~10 min per cycle per replica on one
 # core at 20 T_1 (measured: bench/train_loads/cylinders.sh) and up to 500 cycles: a cluster job,
