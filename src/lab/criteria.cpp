@@ -53,6 +53,14 @@ void LiquefactionCriteria::update(double cycle, double r, double eps_a, bool loa
   cycle_prev_ = cycle, ru_prev_ = r, da_prev_ = da, sa_prev_ = sa, peak_prev_ = peak;
 }
 
+bool LiquefactionCriteria::flow_first_load() const {
+  if (!primary_met()) return false;
+  double first = primary_cycle();
+  for (const CriterionState* c : {&ru, &double_amplitude, &single_amplitude, &peak_strain})
+    if (c->met()) first = std::min(first, c->cycle);
+  return !(first_reversal_ >= 0 && first_reversal_ <= first);
+}
+
 double LiquefactionCriteria::primary_cycle() const {
   if (primary_ == "ru") return ru.cycle;
   if (primary_ == "double_amplitude") return double_amplitude.cycle;

@@ -17,7 +17,9 @@
 // The primary criterion decides N_L; "auto" takes peak_strain for a wave that never reverses
 // (ru cannot reach 0.95 for frictional spheres under q > 0, DESIGN.md section 4) and the first
 // of ru and double_amplitude for two-way waves. None met by the cycle limit: right-censored.
-// Met before the first load reversal: flow on first loading, not a cyclic count.
+// Flow on first loading, not a cyclic count: the primary met, and some criterion (not only the
+// primary) met before the load first reversed. A two-way wave's run-away to 2.5% before its
+// first peak is flow although its primary (ru 0.95 or 5% double amplitude) comes after the peak.
 #include <string>
 
 #include "dem/state_archive.hpp"
@@ -39,9 +41,8 @@ class LiquefactionCriteria {
   bool primary_met() const { return primary_cycle() >= 0; }
   double primary_cycle() const;
   const std::string& primary() const { return primary_; }
-  // The primary criterion was met before the load first reversed.
   void checkpoint(dem::StateArchive& a);
-  bool flow_first_load() const { return primary_met() && !(first_reversal_ >= 0 && first_reversal_ <= primary_cycle()); }
+  bool flow_first_load() const;
 
   CriterionState ru, double_amplitude, single_amplitude, peak_strain;
   double ru_peak = 0;   // largest ru seen

@@ -93,5 +93,24 @@ TEST(Criteria, FlowOnFirstLoadingIsTold) {
   EXPECT_FALSE(drive("peak_strain", 1, kStep, zero, zero).flow_first_load());
 }
 
+TEST(Criteria, FlowOnFirstLoadingIsToldWhenThePrimaryComesLater) {
+  // A two-way wave's specimen runs away before the load's first peak: eps = 0.125 c reaches the
+  // single amplitude of 2.5% at c = 0.2, before the reversal at 0.25; its primary, 5% double
+  // amplitude, is met only at c = 0.4 (Table 2's test 6 at 40 T_1: 2.5% at 0.238, 5% at 0.30).
+  const auto crit = drive("double_amplitude", 1, kStep, [](double c) { return 0.125 * c; }, zero);
+  ASSERT_TRUE(crit.primary_met());
+  EXPECT_NEAR(crit.single_amplitude.cycle, 0.2, kTol);
+  EXPECT_NEAR(crit.primary_cycle(), 0.4, kTol);
+  EXPECT_TRUE(crit.flow_first_load());
+  // The same primary count after a cyclic build-up of strain: 2.5% single amplitude after the
+  // reversal, no flow. eps = 0.03 sin(2 pi c) for c >= 0.25 grows from 1% at the first peak.
+  const auto cyclic = drive("double_amplitude", 2, kStep, [](double c) {
+    return (c < 0.25 ? 0.01 : 0.03) * std::sin(kTwoPi * c) + (c < 0.25 ? 0.0 : -0.02); }, zero);
+  ASSERT_TRUE(cyclic.primary_met());
+  ASSERT_TRUE(cyclic.single_amplitude.met());
+  EXPECT_GT(cyclic.single_amplitude.cycle, 0.25);
+  EXPECT_FALSE(cyclic.flow_first_load());
+}
+
 }  // namespace
 }  // namespace liq::lab
