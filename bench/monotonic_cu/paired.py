@@ -1,7 +1,8 @@
 """The monotonic CU outcomes (peak q, initial modulus) along one setting on paired packings.
 
 Reads a study file whose conditions differ only in KEY (listed in /conditions/values). Prints
-every replica, then for each pair of neighbouring levels (ascending) d = ln y(higher) -
+every replica, then for each pair of neighbouring levels (ascending; words, e.g. preparation
+methods, in the study's order) d = ln y(higher) -
 ln y(lower) per packing, with the equivalence test of bench/rate_convergence/equivalence.py:
 equivalent when the 90% t-interval of mean d lies inside [-margin, margin], different when it
 lies wholly outside, else undecided. Along time_scaling.periods_T1 the strain rate is 1e-3 per
@@ -61,7 +62,12 @@ def main():
     keys = list(f["conditions/values"].keys())
     if keys != [key]:
         sys.exit(f"{path}: expected conditions differing in {key} alone, found {keys}")
-    levels = [float(v) for v in text(f["conditions/values"][key][()])]
+    words = text(f["conditions/values"][key][()])
+    try:
+        levels = [float(v) for v in words]
+    except ValueError:  # words (a method): kept in the study's order
+        levels = list(range(len(words)))
+    name_of = {c: f"{levels[c]:g}" if isinstance(levels[c], float) else words[c] for c in range(len(words))}
     if len(set(levels)) != len(levels):
         sys.exit(f"{path}: repeated levels of {key}: {levels}")
     t = f["replica_table"]
@@ -76,7 +82,7 @@ def main():
             q, e = s["q"][()], s["eps_a"][()]
             rising[(int(cond[k]), int(pack[k]))] = e[int(np.argmax(q))] >= 0.95 * e[-1]
         else:
-            print(f"  packing {int(pack[k])} at {key} {levels[int(cond[k])]:g}: {status[k]} "
+            print(f"  packing {int(pack[k])} at {key} {name_of[int(cond[k])]}: {status[k]} "
                   "(or a non-positive outcome), excluded")
     packs = sorted({int(p) for p in pack})
     order = sorted(range(len(levels)), key=lambda c: levels[c])
@@ -84,7 +90,7 @@ def main():
         r = [y[(c, p)] for p in packs if (c, p) in y]
         if not r:
             continue
-        print(f"  {key} {levels[c]:g}: peak q " + " ".join(f"{a['peak_q'] / 1e3:.0f}" for a in r)
+        print(f"  {key} {name_of[c]}: peak q " + " ".join(f"{a['peak_q'] / 1e3:.0f}" for a in r)
               + f" kPa (mean {np.mean([a['peak_q'] for a in r]) / 1e3:.0f}, sd {sd([a['peak_q'] for a in r]) / 1e3:.0f}),"
               + " initial modulus "
               + " ".join(f"{a['initial_modulus'] / 1e6:.1f}" for a in r)
@@ -104,16 +110,16 @@ def main():
         both = [p for p in packs if (a, p) in y and (b, p) in y]
         differ = [p for p in both if y[(a, p)]["packing_digest"] != y[(b, p)]["packing_digest"]]
         if differ:
-            print(f"  {key} {levels[a]:g} and {levels[b]:g} sheared different packings in {len(differ)} of "
+            print(f"  {key} {name_of[a]} and {name_of[b]} sheared different packings in {len(differ)} of "
                   f"{len(both)} pairs (the key changes the preparation): the pairs carry packing noise")
         for (name,) in OUTCOMES:
             d = [math.log(y[(b, p)][name] / y[(a, p)][name]) for p in both]
             if len(d) < 3:
-                print(f"  {name} {levels[a]:g} -> {levels[b]:g}: {len(d)} pairs, undecided")
+                print(f"  {name} {name_of[a]} -> {name_of[b]}: {len(d)} pairs, undecided")
                 continue
             m, lo, hi = interval(d, 0.90)
             v = "equivalent" if -margin < lo and hi < margin else "different" if lo > margin or hi < -margin else "undecided"
-            print(f"  {name} {levels[a]:g} -> {levels[b]:g}: mean paired ln ratio {m:+.4f}, "
+            print(f"  {name} {name_of[a]} -> {name_of[b]}: mean paired ln ratio {m:+.4f}, "
                   f"90% CI [{lo:+.4f}, {hi:+.4f}] over {len(d)} packings: {v} (margin {margin})")
     if key != "time_scaling.periods_T1" or len(levels) < 2:
         return

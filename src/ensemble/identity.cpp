@@ -36,7 +36,9 @@ std::string generation_inputs(const io::ReplicaSpec& spec) {
     add(" height=", num(s.height));
   }
   add(" size_scale=", num(s.size_scale));
-  add(" preparation=", s.preparation);
+  // fixed_friction's one compression is friction_descent's first, to the bit: on one cloud, a
+  // packing the descent leaves at its first compression is the same packing, so the two pair.
+  add(" preparation=", s.preparation == "fixed_friction" ? std::string("friction_descent") : s.preparation);
   t += " grading=";
   if (!g.sieve.empty()) {
     for (const auto& [d, p] : g.sieve) {

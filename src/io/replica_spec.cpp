@@ -228,7 +228,7 @@ ReplicaSpec read_replica_spec(const std::string& file, const std::vector<std::st
     }
     sp.size_scale = x.number("size_scale", positive(""), 1.0);
     sp.relative_density = x.number("relative_density", closed(0.0, 1.0, ""));
-    sp.preparation = x.choice("preparation", {"friction_descent", "friction", "radius_expansion"}, "friction_descent");
+    sp.preparation = x.choice("preparation", {"friction_descent", "friction", "fixed_friction", "radius_expansion"}, "friction_descent");
     sp.seed = x.integer("seed", 0, (1L << 62), 1);
     sp.measurement_spheres = x.integer("measurement_spheres", 1, 64, 5);
     if (x.has("preparation_contact")) sp.preparation_contact = read_preparation_contact(x, s.material.contact);

@@ -69,6 +69,21 @@ Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec
   return best;
 }
 
+// One compression at the friction the table gives for the target, the descent's first to the
+// bit; the void ratio is this packing's own. Every packing then shares one history (and so,
+// nearly, one fabric) instead of one void ratio: the descent's spread of mu_prep at fixed e
+// sets the fabric and with it ln N_L (README, specimen size), as a lab's fixed protocol keeps
+// its specimens' structure alike while their density scatters a little.
+Specimen prepare_at_fixed_friction(const io::MaterialSpec& m, const io::SpecimenSpec& sp, long n, double s3,
+                                   const DensityLimits& limits, double e_target, Progress& progress) {
+  const double mu = limits.mu_for_void_ratio(e_target);
+  Specimen s = compact_by_friction(m, sp, n, s3, mu, std::uint64_t(sp.seed), ServoSettings{});
+  progress.info("preparation at fixed friction: mu_prep " + std::to_string(mu) + ", Dr " +
+                std::to_string(limits.relative_density(s.void_ratio)) + " (" + std::to_string(s.steps) + " steps)");
+  s.attempts = 1;
+  return s;
+}
+
 bool same_law(const dem::LawSpec& a, const dem::LawSpec& b) {
   return a.name == b.name && a.params.values == b.params.values && a.params.options == b.params.options;
 }
@@ -127,7 +142,8 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
   res.particles = particle_count(m, sp, e_target);
 
   res.stage = "preparation";
-  res.Dr_tolerance = sp.preparation == "radius_expansion" ? 0.0 : kDrTolerance;  // that one aims at none
+  // radius_expansion aims at no Dr, fixed_friction takes the one its friction gives.
+  res.Dr_tolerance = sp.preparation == "radius_expansion" || sp.preparation == "fixed_friction" ? 0.0 : kDrTolerance;
   const auto t1 = CostClock::now();
   const std::string key = specimen_key(spec, limits);
   std::optional<Specimen> cached = load_specimen(spec, m, key, progress);
@@ -141,6 +157,8 @@ Specimen prepare_specimen(const io::ReplicaSpec& spec, Progress& progress, Repli
         : sp.preparation == "friction_descent"
             ? prepare_by_friction_descent(m, sp, res.particles, s3, limits, e_target,
                                           kDrTolerance * (limits.e_max - limits.e_min), progress)
+        : sp.preparation == "fixed_friction"
+            ? prepare_at_fixed_friction(m, sp, res.particles, s3, limits, e_target, progress)
             : prepare_by_radius_expansion(m, sp, res.particles, s3, e_target,
                                           std::uint64_t(sp.seed), ServoSettings{});
   }

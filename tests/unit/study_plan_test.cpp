@@ -46,6 +46,19 @@ TEST(StudyPlan, GridOrderSeedsAndIds) {
   EXPECT_NE(plan.task(0, 0).id, plan.task(4, 0).id) << "amplitude enters the id";
 }
 
+// The fixed-friction preparation is the descent's first compression, so a study comparing the
+// two shares the clouds (paired packings); the radius expansion draws its own.
+TEST(StudyPlan, FixedFrictionAndTheDescentShareTheirPackings) {
+  const auto plan = plan_of(
+      "packings: 2\nfactors:\n  specimen.preparation: [friction_descent, fixed_friction, radius_expansion]\n");
+  ASSERT_EQ(plan.conditions.size(), 3u);
+  for (long k : {0, 1}) {
+    EXPECT_EQ(plan.task(0, k).seed, plan.task(1, k).seed) << "packing " << k;
+    EXPECT_NE(plan.task(0, k).seed, plan.task(2, k).seed) << "packing " << k;
+    EXPECT_NE(plan.task(0, k).id, plan.task(1, k).id) << "two preparations, two replicas";
+  }
+}
+
 // The loading's physical rate enters the id exactly when a part reads the physical clock.
 TEST(StudyPlan, FrequencyEntersTheIdWhenAPartReadsTheClock) {
   namespace fs = std::filesystem;
