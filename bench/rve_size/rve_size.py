@@ -213,10 +213,11 @@ def read_size(path):
         cyc, ru = g["series/cycle"][()], g["series/ru"][()]
         ru5.append(float(np.interp(at, cyc, ru)) if cyc[0] <= at <= cyc[-1] else math.nan)
     mu_prep = [float(f["replicas"][ids[k]]["result"].attrs["mu_prep"]) for k in cyclic]
+    Dr = [float(f["replicas"][ids[k]]["result"].attrs["Dr_reached"]) for k in cyclic]
     s = f["summary/conditions"]
     return {
         "path": path, "particles": sorted(particles), "n": len(ids), "failed": len(ids) - len(ok),
-        "y": np.log(NL), "c": cens, "flow": flow, "ok": len(ok), "NL": NL, "mu_prep": np.array(mu_prep),
+        "y": np.log(NL), "c": cens, "flow": flow, "ok": len(ok), "NL": NL, "mu_prep": np.array(mu_prep), "Dr": np.array(Dr),
         "prep": float(np.mean(prep)) if prep else math.nan,
         "median": (float(s["N_L"][0]), float(s["N_L_lo"][0]), float(s["N_L_hi"][0])),
         "method": text(s["method"][()])[0], "ru5": np.array(ru5), "before5": before5,
@@ -294,6 +295,15 @@ def report(paths, figure):
               f"{d['flow']} | {fmt(*d['median'])} ({d['method']}) | {fmt(*s)} | {fmt_ru(*r)} ({d['before5']}) | "
               f"{fmt(*flow_interval(d['flow'], d['ok']), p=2)} | {d['wall']:.0f} | {d['prep']:.0%} | {d['spc']:.0f} | "
               f"{d['spcs']:.2f}")
+    for d in sizes:  # the state each size reached: one void ratio (the descent) or one friction
+        m = ~d["c"]
+        line = (f"  {d['particles'][0]}: Dr reached mean {np.mean(d['Dr']):.3f}, sd {np.std(d['Dr'], ddof=1):.3f}; "
+                f"mu_prep mean {np.mean(d['mu_prep']):.4f}, sd {np.std(d['mu_prep'], ddof=1):.4f}")
+        if m.sum() > 3 and np.ptp(d["Dr"][m]) > 0:
+            r = float(np.corrcoef(d["Dr"][m], d["y"][m])[0, 1])
+            lo, hi = (math.tanh(math.atanh(r) + z * 1.96 / math.sqrt(m.sum() - 3)) for z in (-1, 1))
+            line += f"; corr(Dr, ln N_L) over the liquefied {r:+.2f}, 95% [{lo:+.2f}, {hi:+.2f}]"
+        print(line)
     big = sizes[-1]
     chosen = None
     print(f"median N_L against the largest size ({big['particles'][0]}): ratio, 90% CI (equivalence, margin "
@@ -311,14 +321,17 @@ def report(paths, figure):
         if verdict == "within 15%" and chosen is None:
             chosen = d["particles"][0]
     fit = None
-    if len(sizes) >= 2 and all(np.sum(~d["c"]) >= 3 for d in sizes):
+    one_friction = all(np.ptp(d["mu_prep"]) == 0 for d in sizes)
+    if one_friction and len(sizes) >= 2:
+        print("one preparation friction in every packing (fixed_friction): no adjustment for it")
+    elif len(sizes) >= 2 and all(np.sum(~d["c"]) >= 3 for d in sizes):
         try:
             fit = adjusted_ratio(sizes)
         except (np.linalg.LinAlgError, ValueError, OverflowError):
             fit = None
         if fit is not None and not all(math.isfinite(v) for _, r, lo, hi in fit[3] for v in (r, lo, hi)):
             fit = None
-    if len(sizes) >= 2 and fit is None:
+    if len(sizes) >= 2 and fit is None and not one_friction:
         print("post hoc, at equal preparation friction: no fit (fewer than 3 liquefied replicas at a size, or a "
               "singular likelihood)")
     if fit is not None:
@@ -344,6 +357,9 @@ def draw(sizes, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    # The state that varies between packings: the friction (the descent: one void ratio) or the
+    # void ratio (fixed_friction: one friction).
+    state = "Dr" if all(np.ptp(d["mu_prep"]) == 0 for d in sizes) else "mu_prep"
     fig, (ax, ax2, ax4, ax3) = plt.subplots(1, 4, figsize=(16, 3.8), gridspec_kw={"width_ratios": [1.3, 1, 1.2, 1]})
     rng = np.random.default_rng(0)
     for d in sizes:
@@ -380,12 +396,15 @@ def draw(sizes, path):
     # what the packings differ in: the preparation friction that reached the target void ratio
     for j, d in enumerate(sizes):
         ev = ~d["c"]
-        ax4.scatter(d["mu_prep"][ev], d["NL"][ev], s=14, color=f"C{j}", label=f"{d['particles'][0]} spheres")
-        ax4.scatter(d["mu_prep"][d["c"]], d["NL"][d["c"]], marker="^", s=20, color=f"C{j}")
+        x = d[state]
+        ax4.scatter(x[ev], d["NL"][ev], s=14, color=f"C{j}", label=f"{d['particles'][0]} spheres")
+        ax4.scatter(x[d["c"]], d["NL"][d["c"]], marker="^", s=20, color=f"C{j}")
     ax4.set_yscale("log")
-    ax4.set_xlabel("preparation friction mu_prep (reaches the target e)")
+    ax4.set_xlabel("preparation friction mu_prep (reaches the target e)" if state == "mu_prep" else
+                   "relative density reached (one preparation friction)")
     ax4.set_ylabel("cycles to liquefaction N_L")
-    ax4.set_title("N_L against the preparation friction\n(post hoc; triangles censored)", fontsize=9)
+    ax4.set_title(f"N_L against the {'preparation friction' if state == 'mu_prep' else 'density reached'}"
+                  "\n(post hoc; triangles censored)", fontsize=9)
     ax4.legend(fontsize=8)
     # what a replica costs: wall time per replica (median) and per cycle
     ax3.plot(n_all, [d["wall"] / 60 for d in sizes], "o-", color="C2", label="per replica (median)")
