@@ -52,6 +52,8 @@ TimeScale stages_before_loading(const io::ReplicaSpec& spec, LabContext& ctx, Tr
   ctx.progress.info("specimen: " + std::to_string(res.particles) + " particles, d50 " +
                     fmt("%.3g mm", 1e3 * res.d50) + ", e " + fmt("%.4f", res.e_reached) + ", Dr " +
                     fmt("%.3f", res.Dr_reached) + " (target " + fmt("%.2f", res.Dr_target) +
+                    (spec.specimen.preparation == "fixed_friction" ? ", which set the friction only: mu_prep " +
+                     fmt("%.4f", res.mu_prep) : "") +
                     "; DEM e_min " + fmt("%.4f", res.e_min_dem) + ", e_max " +
                     fmt("%.4f", res.e_max_dem) + "; lab e_min " + fmt("%.3g", res.e_min_lab) +
                     ", e_max " + fmt("%.3g", res.e_max_lab) + ")");
