@@ -96,5 +96,31 @@ TEST(Preparation, ACachedSpecimenGivesTheSameReplicaBitForBit) {
   expect_cached_replica_is_the_prepared_one("friction");
 }
 
+// fixed_friction is the descent's first compression: where the descent keeps that compression
+// (seed 1 of the quick replica lands within the tolerance at once), the two are one packing, bit
+// for bit, which is what lets a study pair them on shared clouds. Where the descent goes on
+// (seed 2), fixed_friction keeps its friction and its own void ratio, and claims no tolerance.
+TEST(Preparation, FixedFrictionIsTheDescentsFirstCompression) {
+  auto run = [](const std::string& method, int seed) {
+    return test::run_quiet(io::read_replica_spec(
+        test::config_path("quick_uncalibrated.yaml"),
+        {"specimen.seed=" + std::to_string(seed), "loading.cycles=1", "specimen.preparation=" + method,
+         "cache_dir=" + test::test_cache_dir()}));
+  };
+  const lab::ReplicaResult descent = run("friction_descent", 1), fixed = run("fixed_friction", 1);
+  ASSERT_EQ(descent.status, "ok") << descent.reason;
+  ASSERT_EQ(fixed.status, "ok") << fixed.reason;
+  ASSERT_EQ(descent.mu_prep, fixed.mu_prep) << "seed 1: the descent was expected to keep its first compression";
+  EXPECT_EQ(descent.packing_digest, fixed.packing_digest);
+  EXPECT_EQ(descent.e_reached, fixed.e_reached);
+  EXPECT_EQ(fixed.Dr_tolerance, 0.0);
+  EXPECT_EQ(fixed.cost[1].attempts, 1);
+  const lab::ReplicaResult descended = run("friction_descent", 2), kept = run("fixed_friction", 2);
+  ASSERT_EQ(kept.status, "ok") << kept.reason;
+  EXPECT_EQ(kept.mu_prep, fixed.mu_prep) << "one friction for every packing";
+  EXPECT_NE(descended.mu_prep, kept.mu_prep) << "seed 2: the descent lowers the friction";
+  EXPECT_NE(descended.packing_digest, kept.packing_digest);
+}
+
 }  // namespace
 }  // namespace liq
