@@ -18,6 +18,7 @@
 # defaults: 8 packings, check at 2000 spheres; `install` copies the calibrated material to
 # configs/materials/silty_sand_calibrated.yaml (the full run only). Later arguments go to liq
 # calibrate (a reduced run: --set specimen.particles=400 --set loading.axial_strain=0.005).
+# E_C_START and MU_START move the start point (defaults 3e8 Pa and 0.32, the shipped fit's).
 # Resumable: a stopped run (or one with more options) reruns nothing finished.
 # CI runs `OUT=build/bench-calibration-reduced bash bench/calibration/seed_paper.sh 2 600 no --set specimen.particles=400 --set
 # loading.axial_strain=0.005 --max-iterations 2` (reduced but real: it may end refused or not
@@ -37,8 +38,8 @@ start=$(date +%s)
 rc=0
 mpirun -np 2 --oversubscribe build/liq calibrate --measured configs/measured/seed_paper.yaml \
   --study "$out/study.yaml" \
-  --dem-relative-density 0.6 --free material.contact.normal.E_c=1e8:6e8:3e8 \
-  --free material.contact.tangential.mu=0.15:0.6:0.32 --method surface --surface-span 0.15 \
+  --dem-relative-density 0.6 --free material.contact.normal.E_c=1e8:6e8:${E_C_START:-3e8} \
+  --free material.contact.tangential.mu=0.15:0.6:${MU_START:-0.32} --method surface --surface-span 0.15 \
   --check-particles "$check" --resume "$@" -o "$out/cal.h5" || rc=$?
 echo "== liq calibrate: exit $rc after $(( $(date +%s) - start )) s ($packings packings, check at $check spheres)"
 case $rc in
