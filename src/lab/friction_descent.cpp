@@ -35,6 +35,12 @@ void set_friction(const io::MaterialSpec& m, TriaxialCell& cell, double mu) {
 
 }  // namespace
 
+Specimen first_compression(const io::MaterialSpec& m, const io::SpecimenSpec& sp, long n, double sigma3,
+                           const DensityLimits& limits, double e_target) {
+  return compact_by_friction(m, sp, n, sigma3, limits.mu_for_void_ratio(e_target), std::uint64_t(sp.seed),
+                             ServoSettings{});
+}
+
 Specimen prepare_by_friction_descent(const io::MaterialSpec& m, const io::SpecimenSpec& sp, long n,
                                      double sigma3, const DensityLimits& limits, double e_target,
                                      double tolerance, Progress& progress) {
@@ -45,8 +51,8 @@ Specimen prepare_by_friction_descent(const io::MaterialSpec& m, const io::Specim
   };
   // The friction the single-friction preparation tries first, to the bit: a cloud that lands
   // within the tolerance is its packing.
-  double mu = limits.mu_for_void_ratio(e_target);
-  Specimen s = compact_by_friction(m, sp, n, sigma3, mu, std::uint64_t(sp.seed), ServoSettings{});
+  Specimen s = first_compression(m, sp, n, sigma3, limits, e_target);
+  double mu = s.mu_prep;
   steps = s.steps;
   log("compression 1", mu, s.void_ratio);
   int attempts = 1;

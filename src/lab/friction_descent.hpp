@@ -13,6 +13,12 @@
 
 namespace liq::lab {
 
+// The descent's first compression: the cloud compressed to sigma3 at the friction the table
+// gives for e_target. It is the whole of the fixed_friction preparation, so the two methods
+// share it to the bit where the descent stops there.
+Specimen first_compression(const io::MaterialSpec& m, const io::SpecimenSpec& sp, long n, double sigma3,
+                           const DensityLimits& limits, double e_target);
+
 // A specimen at e_target within `tolerance` (void ratio) if the descent gets there, else the
 // closest state it reached; attempts counts the compressions (1, or 2 when the first came out
 // denser than the target), descent_steps the friction steps taken (undone ones included). Its

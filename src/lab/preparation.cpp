@@ -76,9 +76,8 @@ Specimen prepare_at_void_ratio(const io::MaterialSpec& m, const io::SpecimenSpec
 // its specimens' structure alike while their density scatters a little.
 Specimen prepare_at_fixed_friction(const io::MaterialSpec& m, const io::SpecimenSpec& sp, long n, double s3,
                                    const DensityLimits& limits, double e_target, Progress& progress) {
-  const double mu = limits.mu_for_void_ratio(e_target);
-  Specimen s = compact_by_friction(m, sp, n, s3, mu, std::uint64_t(sp.seed), ServoSettings{});
-  progress.info("preparation at fixed friction: mu_prep " + std::to_string(mu) + ", Dr " +
+  Specimen s = first_compression(m, sp, n, s3, limits, e_target);
+  progress.info("preparation at fixed friction: mu_prep " + std::to_string(s.mu_prep) + ", Dr " +
                 std::to_string(limits.relative_density(s.void_ratio)) + " (" + std::to_string(s.steps) + " steps)");
   s.attempts = 1;
   return s;
