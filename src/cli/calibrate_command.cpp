@@ -153,6 +153,8 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--surface-span", r.surface_span, "the surface design's half-span in prior widths")
       ->check(CLI::Range(0.05, 0.5))
       ->capture_default_str();
+  cmd->add_option("--surface-curved", r.surface_curved,
+                  "a free key along which each target's log also has a square term (repeatable)");
   cmd->add_option("--max-rounds", r.max_rounds, "fits with re-measured density limits")
       ->check(CLI::Range(1, 10))
       ->capture_default_str();
@@ -200,6 +202,7 @@ void add_calibrate_command(CLI::App& app) {
     if (r.method != "lm") {
       std::snprintf(b, sizeof b, " --method %s --surface-span %g", r.method.c_str(), r.surface_span);
       r.command_line += b;
+      for (const auto& k : r.surface_curved) r.command_line += " --surface-curved " + k;
     }
     r.command_line += " -o " + r.output;
     int rc = provided < MPI_THREAD_FUNNELED ? 5 : run(*o, rank);

@@ -585,6 +585,12 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
       throw io::ConfigError("--free '" + p.key + "': liq calibrate frees contact-law parameters only "
                             "(material.contact.<slot>.<parameter>): another key would change the packings "
                             "between trial points");
+  for (const auto& key : r.surface_curved) {
+    bool free = false;
+    for (const auto& p : r.free) free = free || p.key == key;
+    if (!free) throw io::ConfigError("--surface-curved '" + key + "': not a free parameter (--free)");
+    if (r.method != "surface") throw io::ConfigError("--surface-curved '" + key + "': needs --method surface");
+  }
   if (r.free.size() > targets.size()) {  // the ill-posed rule's first clause, before anything runs
     out.ended = CuCalibrationOutcome::Ended::refused;
     out.message = identifiability(std::vector<std::vector<double>>(targets.size(), std::vector<double>(r.free.size(), 0)),
@@ -642,6 +648,11 @@ CuCalibrationOutcome run_cu_calibration(const CuCalibrationRequest& r, MPI_Comm 
       if (r.method == "surface") {
         SurfaceOptions so;
         so.span = r.surface_span;
+        for (const auto& key : r.surface_curved) {
+          std::size_t j = 0;
+          while (j < r.free.size() && r.free[j].key != key) ++j;
+          so.curved.push_back(j);  // a key not free was refused before anything ran
+        }
         so.max_sd_in_widths = r.fit.max_sd_in_widths;
         out.fit = fit_response_surface(params, targets, model, so);
       } else {

@@ -50,6 +50,7 @@ struct CuCalibrationRequest {
   // (response_surface.hpp), for one that is not (a stiffness that re-prepares the packings).
   std::string method = "lm";
   double surface_span = 0.25;         // the design's half-span, in prior widths
+  std::vector<std::string> surface_curved;  // free keys along which the surface has a square term
   long max_rounds = 3;                // fits with re-measured density limits
   long scan_points = 0;               // >= 5: the objective along each free direction at the solution
   double scan_span = 0.2;             // the scan's half-span, in prior widths

@@ -21,17 +21,69 @@ std::string fmt(double x) {
   return b;
 }
 
-// The parameters x (in design units, (p - c)/w) at which the plane b0 + B x meets the targets'
-// logs z, weighted by their sd s; false when B does not determine x.
-bool solve(const Eigen::VectorXd& b0, const Eigen::MatrixXd& B, const Eigen::VectorXd& z, const Eigen::VectorXd& s,
-           Eigen::VectorXd& x) {
-  const Eigen::MatrixXd Bw = s.cwiseInverse().asDiagonal() * B;
-  const Eigen::VectorXd rw = s.cwiseInverse().asDiagonal() * (z - b0);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Bw, Eigen::ComputeThinU | Eigen::ComputeThinV);
+// The surface's terms at x (design units): 1, each x_j, and x_j^2 for each curved direction j;
+// and their derivatives in x (one column per parameter).
+using Curved = std::vector<std::size_t>;
+Eigen::VectorXd terms(const Eigen::VectorXd& x, const Curved& curved) {
+  const long m = x.size();
+  Eigen::VectorXd t(1 + m + long(curved.size()));
+  t(0) = 1;
+  t.segment(1, m) = x;
+  for (std::size_t q = 0; q < curved.size(); ++q) t(1 + m + long(q)) = x(long(curved[q])) * x(long(curved[q]));
+  return t;
+}
+
+Eigen::MatrixXd term_gradients(const Eigen::VectorXd& x, const Curved& curved) {
+  const long m = x.size();
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(1 + m + long(curved.size()), m);
+  g.block(1, 0, m, m).setIdentity();
+  for (std::size_t q = 0; q < curved.size(); ++q) g(1 + m + long(q), long(curved[q])) = 2 * x(long(curved[q]));
+  return g;
+}
+
+// The step dx at which the linearised surface f + J dx meets the targets' logs z, weighted by
+// their sd s; false when J does not determine it.
+bool step(const Eigen::VectorXd& f, const Eigen::MatrixXd& J, const Eigen::VectorXd& z, const Eigen::VectorXd& s,
+          Eigen::VectorXd& dx) {
+  const Eigen::MatrixXd Jw = s.cwiseInverse().asDiagonal() * J;
+  const Eigen::VectorXd rw = s.cwiseInverse().asDiagonal() * (z - f);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jw, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto sv = svd.singularValues();
   if (sv.size() == 0 || !(sv(sv.size() - 1) > 1e-12 * std::max(sv(0), 1e-300))) return false;
-  x = svd.solve(rw);
-  return x.allFinite();
+  dx = svd.solve(rw);
+  return dx.allFinite();
+}
+
+// The parameters x (design units) at which the surface ln y = Beta terms(x) meets the targets'
+// logs z (weighted least squares when there are more targets than parameters), by Gauss-Newton
+// from x: one step for a plane; with curvature, halving a step that raises the misfit. False
+// when the slopes do not determine x, or when a curved surface, as many targets as parameters,
+// does not reach them (a concave one whose top is below a target: its least squares is no
+// solution), with x there (`*short_of`, when given, is set instead of returning false).
+bool solve(const Eigen::MatrixXd& Beta, const Curved& curved, const Eigen::VectorXd& z, const Eigen::VectorXd& s,
+           Eigen::VectorXd& x, bool* short_of = nullptr) {
+  auto misfit = [&](const Eigen::VectorXd& at) {
+    return (s.cwiseInverse().asDiagonal() * (z - Beta * terms(at, curved))).squaredNorm();
+  };
+  for (int it = 0; it < 100; ++it) {
+    Eigen::VectorXd dx;
+    if (!step(Beta * terms(x, curved), Beta * term_gradients(x, curved), z, s, dx)) return false;
+    if (curved.empty()) {
+      x += dx;
+      return x.allFinite();
+    }
+    const double before = misfit(x);
+    double h = 1;
+    while (h > 1e-6 && !(misfit(x + h * dx) <= before)) h *= 0.5;
+    if (h <= 1e-6) break;
+    x += h * dx;
+    if (!x.allFinite()) return false;
+    if (dx.lpNorm<Eigen::Infinity>() * h < 1e-12) break;
+  }
+  const long m = x.size(), n = z.size();
+  const bool reached = n > m || misfit(x) < 1e-12 * double(n);
+  if (short_of) *short_of = !reached;
+  return reached || short_of;
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -48,6 +100,8 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
                                        const SurfaceOptions& o, SurfaceDetail* detail) {
   if (parameters.empty()) throw std::invalid_argument("no free parameter");
   if (!(o.span > 0 && o.span <= 0.5)) throw std::invalid_argument("the design's half-span must be in (0, 0.5] prior widths");
+  for (std::size_t j : o.curved)
+    if (j >= parameters.size()) throw std::invalid_argument("a curved direction names no free parameter");
   for (const auto& p : parameters)
     if (!(p.hi > p.lo) || p.start < p.lo || p.start > p.hi)
       throw std::invalid_argument("parameter '" + p.key + "': the prior needs lo < hi and the start inside it");
@@ -106,15 +160,16 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
   out.before = Y.front().value;
   out.chi2_before = out.trials.front().chi2;
 
-  // Each target's plane by weighted least squares on ln y.
-  Eigen::MatrixXd A(K, m + 1);
-  for (std::size_t k = 0; k < K; ++k) {
-    A(k, 0) = 1;
-    for (std::size_t j = 0; j < m; ++j) A(k, j + 1) = X[k][j];
-  }
-  const long dof = long(K) - long(m + 1);
-  Eigen::VectorXd b0(n), se_mean(n);
-  Eigen::MatrixXd B(n, m);
+  // Each target's surface by weighted least squares on ln y.
+  Curved curved = o.curved;  // each direction once, in order
+  std::sort(curved.begin(), curved.end());
+  curved.erase(std::unique(curved.begin(), curved.end()), curved.end());
+  const long P = terms(Eigen::VectorXd::Zero(long(m)), curved).size();
+  Eigen::MatrixXd A(K, P);
+  for (std::size_t k = 0; k < K; ++k) A.row(long(k)) = terms(Eigen::Map<const Eigen::VectorXd>(X[k].data(), long(m)), curved);
+  const long dof = long(K) - P;
+  Eigen::VectorXd se_mean(n);
+  Eigen::MatrixXd Beta(n, P);
   std::vector<Eigen::MatrixXd> cov(n);
   for (std::size_t i = 0; i < n; ++i) {
     Eigen::VectorXd y(K), wgt(K);
@@ -144,22 +199,22 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
     // scatter more about the plane than their se say.
     C *= exact ? per_dof : std::max(1.0, per_dof);
     if (o.common_packings && !exact) C(0, 0) += se2 / double(K);
-    b0(i) = beta(0);
-    for (std::size_t j = 0; j < m; ++j) B(i, j) = beta(j + 1);
+    Beta.row(long(i)) = beta.transpose();
     cov[i] = C;
     d.coefficients.push_back(std::vector<double>(beta.data(), beta.data() + beta.size()));
-    std::vector<double> se(m + 1);
-    for (std::size_t q = 0; q <= m; ++q) se[q] = std::sqrt(C(q, q));
+    std::vector<double> se(static_cast<std::size_t>(P));
+    for (long q = 0; q < P; ++q) se[std::size_t(q)] = std::sqrt(C(q, q));
     d.coefficient_se.push_back(se);
     d.chi2_per_dof.push_back(per_dof);
   }
   Eigen::VectorXd z(n), s(n);
   for (std::size_t i = 0; i < n; ++i) z(i) = std::log(targets[i].value), s(i) = targets[i].sigma / targets[i].value;
 
-  Eigen::VectorXd x_hat;
-  if (!solve(b0, B, z, s, x_hat)) {
+  Eigen::VectorXd x_hat = Eigen::VectorXd::Zero(long(m));
+  if (!solve(Beta, curved, z, s, x_hat)) {
     out.refused = out.ill_posed = true;
-    out.reason = "the surface's slopes do not determine the parameters (its slope matrix is singular)";
+    out.reason = curved.empty() ? "the surface's slopes do not determine the parameters (its slope matrix is singular)"
+                               : "the curved surface does not reach the targets, or its slopes do not determine the parameters";
     if (detail) *detail = d;
     return out;
   }
@@ -183,25 +238,32 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
     L[i] = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
   }
   std::vector<std::vector<double>> draws(m);
+  const double det_hat = n == m ? (Beta * term_gradients(x_hat, curved)).determinant() : 0.0;
   for (long k = 0; k < o.draws; ++k) {
-    Eigen::VectorXd b0d(n), zd(n);
-    Eigen::MatrixXd Bd(n, m);
+    Eigen::VectorXd zd(n);
+    Eigen::MatrixXd Bd(n, P);
     for (std::size_t i = 0; i < n; ++i) {
-      Eigen::VectorXd e(m + 1);
-      for (std::size_t q = 0; q <= m; ++q) e(q) = gsl_ran_ugaussian(rng.get());
-      const Eigen::VectorXd beta = Eigen::Map<const Eigen::VectorXd>(d.coefficients[i].data(), long(m + 1)) + L[i] * e;
-      b0d(i) = beta(0);
-      for (std::size_t j = 0; j < m; ++j) Bd(i, j) = beta(j + 1);
+      Eigen::VectorXd e(P);
+      for (long q = 0; q < P; ++q) e(q) = gsl_ran_ugaussian(rng.get());
+      Bd.row(long(i)) = (Beta.row(long(i)).transpose() + L[i] * e).transpose();
       zd(i) = z(i) + s(i) * gsl_ran_ugaussian(rng.get());
     }
-    Eigen::VectorXd xd;
-    // A draw whose slopes reverse the surface's orientation (the sign of det B, for as many
-    // targets as parameters) solves to the far side of the box: the slopes do not determine it.
-    const bool flipped = n == m && (Bd.determinant() > 0) != (B.determinant() > 0);
-    if (flipped || !solve(b0d, Bd, zd, s, xd)) {
+    Eigen::VectorXd xd = x_hat;  // from the fit's solution, so a curved draw keeps its branch
+    // A draw whose slopes reverse the surface's orientation (the sign of det J at its solution,
+    // for as many targets as parameters) solves to the far side of the box: the slopes do not
+    // determine it.
+    // A curved draw that does not reach its targets stands at the point closest to them (the
+    // top of a concave surface): the targets' sd and the curvature's allow it, and dropping it
+    // would narrow the interval on that side.
+    bool short_of = false;
+    const bool solved = solve(Bd, curved, zd, s, xd, curved.empty() ? nullptr : &short_of);
+    const bool flipped =
+        solved && !short_of && n == m && ((Bd * term_gradients(xd, curved)).determinant() > 0) != (det_hat > 0);
+    if (!solved || flipped) {
       ++d.failed_draws;
       continue;
     }
+    d.draws_short_of += short_of;
     for (std::size_t j = 0; j < m; ++j) draws[j].push_back(c[j] + xd(j) * w[j]);
   }
 
@@ -215,14 +277,18 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
   out.iterations = long(K);
   std::vector<std::vector<double>> J(n, std::vector<double>(m)), J_sd(n, std::vector<double>(m));
   std::vector<double> s_rule(n);
+  Eigen::VectorXd x_at(m);
+  for (std::size_t j = 0; j < m; ++j) x_at(j) = (p_hat[j] - c[j]) / w[j];
+  const Eigen::VectorXd t_at = terms(x_at, curved);
+  const Eigen::MatrixXd G = term_gradients(x_at, curved);  // d terms / d x at the solution
   for (std::size_t i = 0; i < n; ++i) {
-    Eigen::VectorXd x_at(m);
-    for (std::size_t j = 0; j < m; ++j) x_at(j) = (p_hat[j] - c[j]) / w[j];
-    const double yi = std::exp(b0(i) + B.row(long(i)).dot(x_at));
+    const double yi = std::exp(Beta.row(long(i)).dot(t_at));
     s_rule[i] = std::hypot(targets[i].sigma, yi * se_mean(i));
     for (std::size_t j = 0; j < m; ++j) {
-      J[i][j] = yi * B(long(i), long(j)) / w[j];
-      J_sd[i][j] = yi * d.coefficient_se[i][j + 1] / w[j];
+      // The slope there and its sd (linear in the coefficients: g' C g).
+      const Eigen::VectorXd g = G.col(long(j));
+      J[i][j] = yi * Beta.row(long(i)).dot(g) / w[j];
+      J_sd[i][j] = yi * std::sqrt(std::max(0.0, g.dot(cov[i] * g))) / w[j];
     }
   }
   const Identifiability rule = identifiability(J, s_rule, parameters, o.max_sd_in_widths, J_sd);

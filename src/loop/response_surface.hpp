@@ -22,6 +22,13 @@
 // trust-region fit's (calibration.hpp), on the surface's slopes at the solution. The model is run
 // once more at the solution: its predictions there are the fit's check (a linear surface that
 // misses them by more than their uncertainty is reported, not hidden).
+// `curved` adds a square term along each named direction, + b_ijj x_j^2 (the design's three
+// levels hold it), and the targets are then solved for by Gauss-Newton: the seed paper's ln peak
+// q is concave in mu over its design (0.20 -> 0.27 -> 0.33: +1.11, +0.59), so a plane through
+// the three levels meets 285 kPa at a mu whose check reads 385. Only named directions: a full
+// quadric's squares and interactions along a weak direction (E_c moves ln q by ~0.2 across the
+// design, against an se of ~0.14 per point) are noise, fold the surface, and leave most draws
+// without a solution (unit/response_surface_test).
 //
 // Not modelled: the correlation between targets measured on the same packings (each target's
 // coefficients are drawn independently), and the packings' own structure: the DEM's points at
@@ -38,6 +45,7 @@ namespace liq::loop {
 
 struct SurfaceOptions {
   double span = 0.25;           // half-span of the design, in prior widths
+  std::vector<std::size_t> curved;  // parameters (indices) along which ln y also has a square term
   long draws = 2000;            // bootstrap draws for the intervals
   std::uint64_t seed = 1;       // of the bootstrap
   bool common_packings = true;  // every design point shares its packings (see above)
@@ -46,11 +54,12 @@ struct SurfaceOptions {
 
 struct SurfaceDetail {
   std::vector<std::vector<double>> design;        // the design points (parameters)
-  std::vector<std::vector<double>> coefficients;  // per target: b_i0, b_i1..b_im
+  std::vector<std::vector<double>> coefficients;  // per target: b_i0, b_i1..b_im, then b_i,jj per curved j
   std::vector<std::vector<double>> coefficient_se;
   std::vector<double> chi2_per_dof;               // per target: the points' scatter about the plane
   bool extrapolated = false;                      // the solution lies outside the design's box
   long failed_draws = 0;                          // bootstrap draws without a solution
+  long draws_short_of = 0;                        // curved draws whose top is short of the targets (at their top)
 };
 
 CalibrationResult fit_response_surface(const std::vector<FreeParameter>& parameters,

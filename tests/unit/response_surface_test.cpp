@@ -27,10 +27,22 @@ std::vector<double> truth_of(const std::vector<double>& p) {
   return {285e3 * std::exp(0.5 * e + 6.0 * f), 98e6 * std::exp(0.5 * e + 0.95 * f)};
 }
 
+// ln q concave in mu, as the DEM's is under one preparation friction (at E_c 3.45e8 over mu
+// 0.20 -> 0.27 -> 0.33: +1.11, +0.59), ln E_i still linear; exactly a plane plus a square in mu.
+// -d2 ln q / d mu2 / 2: the DEM's ~56 against its slope ~12.6 puts the top of ln q 0.7 above the
+// target; here 8 against 6 puts it 0.65 above (along the modulus's constraint), and a plane
+// through the design's three levels (0.175 apart) is 0.16 low in ln q at their centre.
+const double kCurvature = 8.0;
+std::vector<double> curved_of(const std::vector<double>& p) {
+  const double e = (p[0] - kEc) / kEc, f = p[1] - kMu;
+  return {285e3 * std::exp(0.5 * e + 6.0 * f - kCurvature * f * f), 98e6 * std::exp(0.5 * e + 0.95 * f)};
+}
+
 std::vector<FreeParameter> priors() { return {{"E_c", 2e8, 1.2e9, 6e8}, {"mu", 0.3, 1.0, 0.55}}; }
 
-std::vector<Target> targets_at(const std::vector<double>& p, double cv, std::mt19937_64* rng = nullptr) {
-  auto y = truth_of(p);
+std::vector<Target> targets_at(const std::vector<double>& p, double cv, std::mt19937_64* rng = nullptr,
+                               bool curved = false) {
+  auto y = curved ? curved_of(p) : truth_of(p);
   std::normal_distribution<double> g(0, 1);
   if (rng)
     for (auto& v : y) v *= std::exp(cv * g(*rng));
@@ -58,6 +70,47 @@ TEST(ResponseSurface, ExactLogLinearModelIsRecoveredExactly) {
   EXPECT_GT(r.hi95[1], p_true[1]);
 }
 
+// A plane through a curved surface's three levels meets the targets where the model misses
+// them; a square term along mu is the model and meets them exactly.
+TEST(ResponseSurface, ASquareTermMeetsTargetsOnACurvedSurfaceWhereAPlaneMisses) {
+  const std::vector<double> p_true{7.2e8, 0.63};
+  const auto model = [](const std::vector<double>& p) { return Prediction{curved_of(p), {0.0, 0.0}, {}}; };
+  const auto t = targets_at(p_true, 0.1, nullptr, true);
+  const CalibrationResult plane = fit_response_surface(priors(), t, model);
+  SurfaceOptions o;
+  o.curved = {1};  // mu
+  SurfaceDetail d;
+  const CalibrationResult curved = fit_response_surface(priors(), t, model, o, &d);
+  ASSERT_FALSE(plane.refused) << plane.reason;
+  ASSERT_FALSE(curved.refused) << curved.reason;
+  std::printf("plane: mu %.4f, check peak q %.1f kPa; curved: mu %.5f, check %.3f kPa (target %.3f)\n",
+              plane.value[1], plane.after[0] / 1e3, curved.value[1], curved.after[0] / 1e3, t[0].value / 1e3);
+  EXPECT_GT(std::abs(plane.after[0] / t[0].value - 1), 0.05) << "the curvature must matter for the test to mean anything";
+  EXPECT_NEAR(curved.value[0], p_true[0], 1e-6 * p_true[0]);
+  EXPECT_NEAR(curved.value[1], p_true[1], 1e-8);
+  EXPECT_NEAR(curved.after[0], t[0].value, 1e-8 * t[0].value);
+  ASSERT_EQ(d.coefficients[0].size(), 4u);  // 1, x1, x2, x2^2
+  EXPECT_NEAR(d.coefficients[0][3], -kCurvature * 0.7 * 0.7, 1e-8);  // per design unit squared (prior width 0.7)
+  EXPECT_NEAR(d.coefficients[1][3], 0.0, 1e-9);  // ln E_i is not curved
+  EXPECT_GT(curved.sd[1], 0.0);
+  EXPECT_LT(curved.lo95[1], p_true[1]);
+  EXPECT_GT(curved.hi95[1], p_true[1]);
+}
+
+// A concave surface whose top is below the target does not reach it: refused, not its
+// least-squares point.
+TEST(ResponseSurface, ACurvedSurfaceBelowATargetIsRefused) {
+  const auto model = [](const std::vector<double>& p) { return Prediction{curved_of(p), {0.0, 0.0}, {}}; };
+  auto t = targets_at({7.2e8, 0.63}, 0.1, nullptr, true);
+  t[0].value *= 3.0;  // above the top of ln q along the modulus's constraint (1.9x, at mu 0.92)
+  t[0].sigma *= 3.0;
+  SurfaceOptions o;
+  o.curved = {1};
+  const CalibrationResult r = fit_response_surface(priors(), t, model, o);
+  EXPECT_TRUE(r.refused);
+  EXPECT_NE(r.reason.find("does not reach the targets"), std::string::npos) << r.reason;
+}
+
 // Coverage over fits: each fit draws its targets (10% lab scatter) and its model noise.
 // shared: the model's noise is one draw per fit, common to every design point (common
 // packings), plus a small independent part; else independent at every point.
@@ -65,24 +118,27 @@ struct Coverage {
   int covered[2] = {0, 0}, fits = 0, refused = 0;
 };
 enum class Noise { independent, shared, blocks };  // blocks: shared by the points at one E_c (the DEM's)
-Coverage coverage(Noise noise, bool common_packings, int fits, std::uint64_t seed) {
+Coverage coverage(Noise noise, bool common_packings, int fits, std::uint64_t seed, bool curved = false) {
+  // curved: the model concave in mu, fitted with a square term along mu
   const bool shared = noise == Noise::shared;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0, 1);
   const std::vector<double> p_true{6.6e8, 0.62};
   // ln-scale se of a point's ensemble mean, the DEM's on 8 packings of 600 spheres: 0.3-0.7 for
   // peak q, 0.07 for the initial modulus.
-  const double se[2] = {0.35, 0.07};
+  // Under one preparation friction (the curved's case) 0.14 and 0.025.
+  const double se[2] = {curved ? 0.14 : 0.35, curved ? 0.025 : 0.07};
   Coverage c;
   SurfaceOptions o;
   o.common_packings = common_packings;
   o.draws = 1000;
+  if (curved) o.curved = {1};
   for (int k = 0; k < fits; ++k) {
-    const auto t = targets_at(p_true, 0.1, &rng);
+    const auto t = targets_at(p_true, 0.1, &rng, curved);
     double delta[2] = {se[0] * g(rng), se[1] * g(rng)};  // this fit's packings, for each target
     std::vector<std::pair<double, std::array<double, 2>>> blocks;  // E_c -> its packings' deviations
     const auto model = [&](const std::vector<double>& p) {
-      auto y = truth_of(p);
+      auto y = curved ? curved_of(p) : truth_of(p);
       double s[2];
       std::array<double, 2>* b = nullptr;
       if (noise == Noise::blocks) {
@@ -102,6 +158,7 @@ Coverage coverage(Noise noise, bool common_packings, int fits, std::uint64_t see
     o.seed = seed + std::uint64_t(k);
     const CalibrationResult r = fit_response_surface(priors(), t, model, o);
     if (r.refused) {
+      if (c.refused == 0) std::printf("first refusal: %s\n", r.reason.c_str());
       ++c.refused;
       continue;
     }
@@ -155,6 +212,19 @@ TEST(ResponseSurface, TheShippedSettingIsConservativeOnTheDemsStructure) {
   print("blocks of E_c, shipped setting", blocks);
   print("independent noise, shipped setting", independent);
   for (const Coverage* c : {&blocks, &independent}) {
+    ASSERT_GE(c->fits, 270) << c->refused << " refused";
+    for (int j = 0; j < 2; ++j) EXPECT_GE(rate(*c, j), 0.90) << "parameter " << j;
+  }
+}
+
+// A square term's intervals on the curved model, with the shipped setting: four coefficients
+// per target from nine noisy points, carried through Gauss-Newton per draw.
+TEST(ResponseSurface, ACurvedSurfacesIntervalsCoverOnACurvedModel) {
+  const Coverage independent = coverage(Noise::independent, true, 300, 15, true);
+  const Coverage blocks = coverage(Noise::blocks, true, 300, 16, true);
+  print("curved in mu, independent noise, shipped setting", independent);
+  print("curved in mu, blocks of E_c, shipped setting", blocks);
+  for (const Coverage* c : {&independent, &blocks}) {
     ASSERT_GE(c->fits, 270) << c->refused << " refused";
     for (int j = 0; j < 2; ++j) EXPECT_GE(rate(*c, j), 0.90) << "parameter " << j;
   }
