@@ -32,7 +32,8 @@ MEASURED_RATE = {
     "silty_sand_calibrated": (80, "on 32 paired periodic packings (600 spheres, CSR 0.25) halving the rate from 80 to "
                                   "160 T_1 moved N_L by -2.0% [90% CI -3.2, -0.7]; N_L at 20 T_1 is 1.14x [1.09, 1.20] "
                                   "that at 80; the adaptive clock (inertial bound 2e-4) is not shown equivalent to 80 T_1 "
-                                  "(bench/rate_convergence; periodic cell only, the cylinder not measured)"),
+                                  "(bench/rate_convergence; periodic cell only, the cylinder not measured; on the earlier fit, "
+                                  "E_c 3.447e8 Pa and mu 0.265 on friction-descent packings, not yet re-measured on this one)"),
 }
 
 

@@ -1,11 +1,12 @@
 # Quick replica: a small periodic specimen (600 spheres) of the calibrated silty sand
 # (materials/silty_sand_calibrated.yaml) at the DEM density that stands for the lab's Dr 0.3
-# (DEM Dr 0.6 against the calibration's frozen density limits, e 0.509), consolidated to
+# (DEM Dr 0.6 against the calibration's frozen density limits: one compression at their
+# friction for it, mu_prep 0.1009), consolidated to
 # 100 kPa and loaded with a two-way (seismic-like) sine at constant volume, CSR 0.25.
-# 600 spheres is a smoke-test size: no representative volume has been measured for this
-# material yet (issue 14, item 7), packings at one Dr differ in fabric, and N_L spans a flow on
-# first loading to more than 40 cycles among seeds 1-6. Seed 1 liquefies (ru >= 0.95) in 2.5
-# cycles, ~17 s on one core (~10 s once its packing is in the specimen cache). Sizes are scaled up 17.6x (d50 ~ 2.5 mm) keeping the grading's shape. The quick
+# 600 spheres is a smoke-test size: the size study on this material (issue 14, item 7) is not
+# decided (at one preparation friction, on the earlier fit, 600 against 2000 spheres gave a median
+# N_L ratio of 1.064, 90% [0.964, 1.176]; README). Seed 1 liquefies (ru >= 0.95) in 4.0 cycles,
+# ~27 s on one core (~22 s once its packing is in the specimen cache). Sizes are scaled up 17.6x (d50 ~ 2.5 mm) keeping the grading's shape. The quick
 # replica of the uncalibrated material, liquefying within a few cycles, is
 # quick_uncalibrated.yaml (the tests of mechanics use it).
 material: materials/silty_sand_calibrated.yaml
@@ -14,6 +15,8 @@ specimen:
   particles: 600
   size_scale: 17.6
   relative_density: 0.6     # DEM; the lab's Dr 0.3
+  preparation: fixed_friction  # one compression at the table's friction for that Dr (mu_prep 0.1009),
+                            # as the calibration prepared it: one fabric, the density its own
   density_limits: [[0, 0.433897], [0.05, 0.471169], [0.1, 0.508606], [0.2, 0.538264], [0.3, 0.56803],
                    [0.5, 0.594338], [1, 0.62133]]   # the calibration's frozen [mu_prep, e]
   seed: 1

@@ -9,6 +9,8 @@ specimen:
   particles: 600
   size_scale: 17.6
   relative_density: 0.6     # DEM; the lab's Dr 0.3
+  preparation: fixed_friction  # one compression at the table's friction for that Dr (mu_prep 0.1009),
+                            # as the calibration prepared it: one fabric, the density its own
   density_limits: [[0, 0.433897], [0.05, 0.471169], [0.1, 0.508606], [0.2, 0.538264], [0.3, 0.56803],
                    [0.5, 0.594338], [1, 0.62133]]   # the calibration's frozen [mu_prep, e]
   seed: 1

@@ -127,7 +127,7 @@ TEST(QuickCyclic, LiquefiesAndTheCountsMatchTheSeries) {
   ASSERT_EQ(res.status, "ok") << res.reason;
   ASSERT_TRUE(res.liquefied);
   EXPECT_FALSE(res.censored);
-  EXPECT_FALSE(res.flow_first_load);  // the first reversal is at cycle 0.25, N_L is 2.5
+  EXPECT_FALSE(res.flow_first_load);  // the first reversal is at cycle 0.25, N_L is 4.0
   EXPECT_EQ(res.primary, "ru_or_double_amplitude");
   EXPECT_GE(res.ru_peak, 0.95);
   ASSERT_GT(res.N_ru, 0);
