@@ -47,14 +47,19 @@ void report(const loop::CuCalibrationRequest& r, const loop::CuCalibrationOutcom
       std::printf("\nfitted (%s after %ld iterations, %zu trials; chi2 %.3g -> %.3g, %ld degrees of freedom):\n",
                   f.converged ? "converged" : "NOT converged", f.iterations, o.trials.size(), f.chi2_before,
                   f.chi2_after, f.dof);
-    for (std::size_t j = 0; j < r.free.size(); ++j)
-      std::printf("  %-36s %.6g  95%% [%.6g, %.6g]  (prior [%.6g, %.6g]%s)\n", r.free[j].key.c_str(), f.value[j],
+    for (std::size_t j = 0; j < r.free.size(); ++j) {
+      const double w = r.free[j].hi - r.free[j].lo;
+      const bool lo_clamped = j < f.lo95.size() && f.lo95[j] <= r.free[j].lo + 1e-9 * w;
+      const bool hi_clamped = j < f.hi95.size() && f.hi95[j] >= r.free[j].hi - 1e-9 * w;
+      std::printf("  %-36s %.6g  95%% [%.6g, %.6g]  (prior [%.6g, %.6g]%s%s)\n", r.free[j].key.c_str(), f.value[j],
                   j < f.lo95.size() ? f.lo95[j] : NAN, j < f.hi95.size() ? f.hi95[j] : NAN, r.free[j].lo,
                   r.free[j].hi,
-                  (f.value[j] - r.free[j].lo) < 0.01 * (r.free[j].hi - r.free[j].lo) ||
-                          (r.free[j].hi - f.value[j]) < 0.01 * (r.free[j].hi - r.free[j].lo)
+                  (f.value[j] - r.free[j].lo) < 0.01 * w || (r.free[j].hi - f.value[j]) < 0.01 * w
                       ? "; AT A BOUND: the prior binds"
-                      : "");
+                      : "",
+                  lo_clamped || hi_clamped ? "; the interval's end at the prior's edge is the prior, not the data" : "");
+    }
+    if (!f.refused && !f.reason.empty()) std::printf("  note: %s\n", f.reason.c_str());
   }
   if (!f.before.empty()) {
     std::printf("targets (measured +- sigma: model before -> after):\n");

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <cstdio>
 #include <string>
 
 namespace liq::loop {
@@ -80,8 +81,9 @@ bool solve(const Eigen::MatrixXd& Beta, const Curved& curved, const Eigen::Vecto
     if (!x.allFinite()) return false;
     if (dx.lpNorm<Eigen::Infinity>() * h < 1e-12) break;
   }
+  // Reached when ln y meets every target to 1e-9 (in ln units, whatever the targets' sigma).
   const long m = x.size(), n = z.size();
-  const bool reached = n > m || misfit(x) < 1e-12 * double(n);
+  const bool reached = n > m || (z - Beta * terms(x, curved)).cwiseAbs().maxCoeff() < 1e-9;
   if (short_of) *short_of = !reached;
   return reached || short_of;
 }
@@ -196,7 +198,7 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
     Eigen::MatrixXd C = info.inverse();
     const double per_dof = dof > 0 ? chi2 / double(dof) : 1.0;
     // An exact model's scale is its residual variance; a noisy one's, its se unless the points
-    // scatter more about the plane than their se say.
+    // scatter more about the surface than their se say.
     C *= exact ? per_dof : std::max(1.0, per_dof);
     if (o.common_packings && !exact) C(0, 0) += se2 / double(K);
     Beta.row(long(i)) = beta.transpose();
@@ -325,8 +327,15 @@ CalibrationResult fit_response_surface(const std::vector<FreeParameter>& paramet
     out.reason = "the surface meets the targets outside the prior: " + outside + "; the best point inside is reported";
   }
   if (d.extrapolated && !out.refused)
-    out.reason = "the solution lies outside the design's box (the plane extrapolated): the check at the solution "
+    out.reason = "the solution lies outside the design's box (the surface extrapolated): the check at the solution "
                  "is what vouches for it";
+  if (d.draws_short_of > 0 && !out.refused) {
+    char b[200];
+    std::snprintf(b, sizeof b, "%ld of %ld bootstrap draws do not reach the targets and stand at their surface's "
+                  "top: where they set an interval's end, that end is the top, not the data's",
+                  d.draws_short_of, o.draws);
+    out.reason += (out.reason.empty() ? "" : "; ") + std::string(b);
+  }
   out.converged = !out.refused;
   if (detail) *detail = d;
   return out;

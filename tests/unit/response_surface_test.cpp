@@ -219,15 +219,20 @@ TEST(ResponseSurface, TheShippedSettingIsConservativeOnTheDemsStructure) {
 
 // A square term's intervals on the curved model, with the shipped setting: four coefficients
 // per target from nine noisy points, carried through Gauss-Newton per draw.
+// With the intercept term off and independent noise (where the plane's intervals are nominal)
+// both sides are held: an interval that the draws at the top made too wide, or too short, fails.
 TEST(ResponseSurface, ACurvedSurfacesIntervalsCoverOnACurvedModel) {
+  const Coverage nominal = coverage(Noise::independent, false, 300, 17, true);
   const Coverage independent = coverage(Noise::independent, true, 300, 15, true);
   const Coverage blocks = coverage(Noise::blocks, true, 300, 16, true);
+  print("curved in mu, independent noise, no intercept term", nominal);
   print("curved in mu, independent noise, shipped setting", independent);
   print("curved in mu, blocks of E_c, shipped setting", blocks);
-  for (const Coverage* c : {&independent, &blocks}) {
+  for (const Coverage* c : {&nominal, &independent, &blocks}) {
     ASSERT_GE(c->fits, 270) << c->refused << " refused";
     for (int j = 0; j < 2; ++j) EXPECT_GE(rate(*c, j), 0.90) << "parameter " << j;
   }
+  for (int j = 0; j < 2; ++j) EXPECT_LE(rate(nominal, j), 0.99) << "parameter " << j;
 }
 
 TEST(ResponseSurface, RefusesAParameterNoTargetRespondsTo) {
