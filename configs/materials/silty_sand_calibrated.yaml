@@ -15,8 +15,11 @@
 # specimen.density_limits:
 #   [[0, 0.433897], [0.05, 0.471169], [0.1, 0.508606], [0.2, 0.538264], [0.3, 0.56803],
 #    [0.5, 0.594338], [1, 0.62133]]
-# At 2000 spheres (the size check, 8 other-size packings): peak q 307.5 +- 20 kPa, initial
-# modulus 99.1 +- 1.1 MPa (600 / 2000: 0.963 [0.691, 1.341] and 1.003 [0.960, 1.048]).
+# The "after" and "as shipped" figures below are in-sample (the fit's 8 packings). On 16 fresh
+# packings of 600 spheres: peak q 343 kPa, +20% (90% [+1.0%, +39.7%]), initial modulus 97.7 MPa,
+# -0.3% (90% [-2.8%, +2.2%]); 1 of the 16 liquefies statically. At 2000 spheres (the size check,
+# 8 packings): peak q 307.5 +- 20 kPa, initial modulus 99.1 +- 1.1 MPa (600 / 2000: 0.963
+# [0.691, 1.341] and 1.003 [0.960, 1.048]).
 # The earlier fit (E_c 3.447e8, mu 0.265) was made on friction-descent packings, whose spread of
 # mu_prep at one void ratio split the ensemble between static flow and dilation (README).
 # What liq calibrate wrote:
