@@ -18,7 +18,8 @@
 # defaults: 8 packings, check at 2000 spheres; `install` copies the calibrated material to
 # configs/materials/silty_sand_calibrated.yaml (the full run only). Later arguments go to liq
 # calibrate (a reduced run: --set specimen.particles=400 --set loading.axial_strain=0.005).
-# E_C_START and MU_START move the start point (defaults 3e8 Pa and 0.32, the shipped fit's).
+# E_C_START and MU_START move the start point (defaults 3e8 Pa and 0.32, the earlier fit's; the
+# shipped fit's command, from 3.44664e8 and 0.265177 under fixed_friction, is in its material's header).
 # Resumable: a stopped run (or one with more options) reruns nothing finished.
 # CI runs `OUT=build/bench-calibration-reduced bash bench/calibration/seed_paper.sh 2 600 no --set specimen.particles=400 --set
 # loading.axial_strain=0.005 --max-iterations 2` (reduced but real: it may end refused or not
