@@ -84,8 +84,9 @@ bool solve(const Eigen::MatrixXd& Beta, const Curved& curved, const Eigen::Vecto
   // Reached when ln y meets every target to 1e-9 (in ln units, whatever the targets' sigma).
   const long m = x.size(), n = z.size();
   const bool reached = n > m || (z - Beta * terms(x, curved)).cwiseAbs().maxCoeff() < 1e-9;
-  if (short_of) *short_of = !reached;
-  return reached || short_of;
+  if (short_of == nullptr) return reached;
+  *short_of = !reached;  // the caller keeps x at the surface's top
+  return true;
 }
 
 double quantile(std::vector<double> v, double q) {

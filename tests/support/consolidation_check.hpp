@@ -104,7 +104,7 @@ inline Consolidated consolidate(const io::ReplicaSpec& spec) {
 }
 
 inline void check_seeds(const std::string& config, std::vector<std::string> overrides) {
-  const double s3 = 100e3, target = 0.4;
+  const double target = 0.4;
   overrides.push_back("specimen.relative_density=0.4");
   overrides.push_back("consolidation.sigma3=100.0e3");
   double sum = 0;
