@@ -25,8 +25,12 @@ except ImportError as missing:
              "(bash scripts/setup.sh installs them)")
 
 # Representative specimen sizes and loading-rate convergence measured per material (bench/rve_size,
-# bench/rate_convergence; README, "Loading-rate convergence on the calibrated material").
-MEASURED_SIZE = {}
+# bench/rate_convergence; README, "Loading-rate convergence on the earlier fit").
+MEASURED_SIZE = {
+    "silty_sand_calibrated": "2000 periodic spheres (median N_L 1.044x that at 6000, 90% CI [0.953, 1.143], inside "
+                             "+-15%; 600 spheres undecided at 1.112 [0.993, 1.246]; CSR 0.25 two-way, 80 T_1, one "
+                             "preparation friction; bench/rve_size)",
+}
 MEASURED_RATE = {
     # material: (the converged periods_T1, what it rests on)
     "silty_sand_calibrated": (80, "on 32 paired periodic packings (600 spheres, CSR 0.25) halving the rate from 80 to "

@@ -8,10 +8,11 @@
 # defaults: configs/quick.yaml (the calibrated material), 50e3 (CSR 0.25), 40,
 # 600:30,2000:30,6000:10; every KEY=VALUE is set on every replica (e.g. material=... for another
 # material, time_scaling.periods_T1=...). The quick config gives its density limits (the
-# calibration's frozen table), so every size is prepared to the same void ratio, e 0.509.
+# calibration's frozen table) and one preparation friction (mu_prep 0.1009 for DEM Dr 0.6), so
+# every size is prepared alike, each packing to its own void ratio.
 # Each size is its own study (out/rve_<size>.h5), resumed when rerun: a stopped run loses no
 # finished replica. ~15-60 s per 600-sphere replica on one core at 20 T_1.
-# CI runs `bash bench/rve_size/run.sh configs/quick.yaml 50e3 3 300:3,600:3` (reduced but real).
+# CI runs it reduced but real: 300:3,600:3 after the friction descent and 300:3 as shipped, 3 cycles.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 config=${1:-configs/quick.yaml}
