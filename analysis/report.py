@@ -28,16 +28,18 @@ except ImportError as missing:
 # bench/rate_convergence; README, "Loading-rate convergence on the earlier fit").
 MEASURED_SIZE = {
     "silty_sand_calibrated": "2000 periodic spheres (median N_L 1.044x that at 6000, 90% CI [0.953, 1.143], inside "
-                             "+-15%; 600 spheres undecided at 1.112 [0.993, 1.246]; CSR 0.25 two-way, 80 T_1, one "
+                             "+-15% by a margin of 0.007, so marginal: one 6000-sphere N_L half a cycle lower would undo "
+                             "it; 600 spheres undecided at 1.112 [0.993, 1.246]; CSR 0.25 two-way, 80 T_1, one "
                              "preparation friction; bench/rve_size)",
 }
 MEASURED_RATE = {
     # material: (the converged periods_T1, what it rests on)
-    "silty_sand_calibrated": (80, "on 32 paired periodic packings (600 spheres, CSR 0.25) halving the rate from 80 to "
-                                  "160 T_1 moved N_L by -2.0% [90% CI -3.2, -0.7]; N_L at 20 T_1 is 1.14x [1.09, 1.20] "
-                                  "that at 80; the adaptive clock (inertial bound 2e-4) is not shown equivalent to 80 T_1 "
-                                  "(bench/rate_convergence; periodic cell only, the cylinder not measured; on the earlier fit, "
-                                  "E_c 3.447e8 Pa and mu 0.265 on friction-descent packings, not yet re-measured on this one)"),
+    "silty_sand_calibrated": (160, "on 32 paired periodic packings (600 spheres, CSR 0.25 two-way, one preparation "
+                                   "friction) halving the rate from 160 to 320 T_1 moved N_L by -2.6% [90% CI -4.1, -1.0], "
+                                   "inside the 5% margin; from 80 to 160 by -4.2% [-6.0, -2.4], undecided; the step did not "
+                                   "shrink measurably (+0.018 [-0.011, +0.046]), so the bias left at 160 T_1 is not bounded "
+                                   "(bench/rate_convergence; periodic cell only, the cylinder and the biased train wave not "
+                                   "measured)"),
 }
 
 

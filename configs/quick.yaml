@@ -31,9 +31,10 @@ loading:
   amplitude: 50.0e3         # Pa, sigma_d (CSR = sigma_d / 2 sigma'_3c = 0.25)
   cycles: 40
 time_scaling:
-  periods_T1: 80            # the rate-converged setting of the periodic cell (README, "Loading-rate
-                            # convergence": 80 -> 160 T_1 moves N_L by -2%; 20 T_1, the code's
-                            # default, gives N_L 1.14x [1.09, 1.20] that at 80)
+  periods_T1: 160           # the rate-converged setting of the periodic cell on this fit (README,
+                            # "Loading-rate convergence on the shipped fit": 160 -> 320 T_1 moves
+                            # N_L by -2.6% [90% -4.1, -1.0], inside 5%; 80 -> 160 by -4.2% [-6.0,
+                            # -2.4], undecided; the code's default is 20 T_1)
 liquefaction:
   primary: auto             # two-way wave: ru >= 0.95 or 5% double amplitude
 output:
