@@ -5,8 +5,8 @@
 # 100 kPa and loaded with a two-way (seismic-like) sine at constant volume, CSR 0.25.
 # 600 spheres is a smoke-test size: the size study on this material (issue 14, item 7; README,
 # "Specimen size on the shipped fit") shows 2000 periodic spheres within 15% of 6000 (median N_L
-# ratio 1.044, 90% [0.953, 1.143]) and leaves 600 undecided (1.112, 90% [0.993, 1.246]). Seed 1 liquefies (ru >= 0.95) in 4.0 cycles,
-# ~27 s on one core (~22 s once its packing is in the specimen cache). Sizes are scaled up 17.6x (d50 ~ 2.5 mm) keeping the grading's shape. The quick
+# ratio 1.044, 90% [0.953, 1.143]) and leaves 600 undecided (1.112, 90% [0.993, 1.246]). Seed 1 liquefies (ru >= 0.95) in 3.51 cycles,
+# ~38 s on one core at 160 T_1 (~36 s once its packing is in the specimen cache). Sizes are scaled up 17.6x (d50 ~ 2.5 mm) keeping the grading's shape. The quick
 # replica of the uncalibrated material, liquefying within a few cycles, is
 # quick_uncalibrated.yaml (the tests of mechanics use it).
 material: materials/silty_sand_calibrated.yaml

@@ -127,7 +127,7 @@ TEST(QuickCyclic, LiquefiesAndTheCountsMatchTheSeries) {
   ASSERT_EQ(res.status, "ok") << res.reason;
   ASSERT_TRUE(res.liquefied);
   EXPECT_FALSE(res.censored);
-  EXPECT_FALSE(res.flow_first_load);  // the first reversal is at cycle 0.25, N_L is 4.0
+  EXPECT_FALSE(res.flow_first_load);  // the first reversal is at cycle 0.25, N_L is 3.51
   EXPECT_EQ(res.primary, "ru_or_double_amplitude");
   EXPECT_GE(res.ru_peak, 0.95);
   ASSERT_GT(res.N_ru, 0);
@@ -207,7 +207,7 @@ TEST(QuickCyclic, WritesVtkSnapshotsAndSeries) {
 // from the particles' velocities and the springs' forces, not from the servo, the clock or the
 // stress read-out that set the loading rate. A loading that is too fast for the specimen (the
 // waveform clock on T_1 instead of T_sim, no slow-down) breaks it: d_sigma 1108 Pa at cycle 3.75
-// and more after, where this run (80 T_1) has at most 85 Pa, at cycle 1.25. The unbalanced-force ratio
+// and more after, where this run (160 T_1) has at most 76 Pa, at cycle 3.25. The unbalanced-force ratio
 // and the inertial number are printed beside it.
 TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
   const auto& run = quick_run();
