@@ -25,7 +25,8 @@ except ImportError as missing:
              "(bash scripts/setup.sh installs them)")
 
 # Representative specimen sizes and loading-rate convergence measured per material (bench/rve_size,
-# bench/rate_convergence; README, "Loading-rate convergence on the earlier fit").
+# bench/rate_convergence; README, "Specimen size on the shipped fit", "Loading-rate convergence on the
+# shipped fit").
 MEASURED_SIZE = {
     "silty_sand_calibrated": "2000 periodic spheres (median N_L 1.044x that at 6000, 90% CI [0.953, 1.143], inside "
                              "+-15% by a margin of 0.007, so marginal: one 6000-sphere N_L half a cycle lower would undo "
@@ -35,8 +36,9 @@ MEASURED_SIZE = {
 MEASURED_RATE = {
     # material: (the converged periods_T1, what it rests on)
     "silty_sand_calibrated": (160, "on 32 paired periodic packings (600 spheres, CSR 0.25 two-way, one preparation "
-                                   "friction) halving the rate from 160 to 320 T_1 moved N_L by -2.6% [90% CI -4.1, -1.0], "
-                                   "inside the 5% margin; from 80 to 160 by -4.2% [-6.0, -2.4], undecided; the step did not "
+                                   "friction) halving the rate from 160 to 320 T_1 moved N_L by -2.5% [90% CI -4.1, -0.9], "
+                                   "inside the 5% margin over all pairs (on the 14 packings of 5-30 cycles -3.6% [-5.6, "
+                                   "-1.5], not); from 80 to 160 by -4.2% [-6.0, -2.4], undecided; the step did not "
                                    "shrink measurably (+0.018 [-0.011, +0.046]), so the bias left at 160 T_1 is not bounded "
                                    "(bench/rate_convergence; periodic cell only, the cylinder and the biased train wave not "
                                    "measured)"),
@@ -133,7 +135,8 @@ def model_status(study):
             converged, basis = MEASURED_RATE[n]
             fastest = min((float(p) for p in periods), default=0.0)
             verdict = ("rate convergence measured for the periodic cell only" if geometries - {"periodic"} else
-                       f"rate-converged (T_sim >= {converged} T_1)" if fastest >= converged else
+                       f"converged by the halving rule (T_sim >= {converged} T_1; the remaining bias is not "
+                       f"bounded)" if fastest >= converged else
                        f"NOT rate-converged: below the {converged} T_1 measured as converged")
             rate_status.append(f"{verdict}; {basis}")
     rows.append(["loading rate", ("; ".join(sorted(rates)) or "-") + "; " +

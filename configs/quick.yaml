@@ -33,8 +33,9 @@ loading:
 time_scaling:
   periods_T1: 160           # the rate-converged setting of the periodic cell on this fit (README,
                             # "Loading-rate convergence on the shipped fit": 160 -> 320 T_1 moves
-                            # N_L by -2.6% [90% -4.1, -1.0], inside 5%; 80 -> 160 by -4.2% [-6.0,
-                            # -2.4], undecided; the code's default is 20 T_1)
+                            # N_L by -2.5% [90% -4.1, -0.9], inside 5% over all pairs, not on the
+                            # packings of 5-30 cycles; 80 -> 160 by -4.2% [-6.0, -2.4], undecided;
+                            # the remaining bias is not bounded; the code's default is 20 T_1)
 liquefaction:
   primary: auto             # two-way wave: ru >= 0.95 or 5% double amplitude
 output:

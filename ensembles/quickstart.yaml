@@ -1,7 +1,7 @@
 # Quick start: the quick replica (600 periodic spheres of the calibrated silty sand at the DEM
 # density that stands for the lab's Dr 0.3, two-way seismic-like loading at 1 Hz) at three
-# cyclic stress ratios, on the same four packings each (common random numbers). A few minutes
-# under `mpirun -np 2`; the summary table gives N_L with 95% CIs per CSR and the resistance
+# cyclic stress ratios, on the same four packings each (common random numbers). About 8 minutes
+# under `mpirun -np 2` (160 T_1); the summary table gives N_L with 95% CIs per CSR and the resistance
 # curve CSR = a N^-b through the three levels. 600 spheres is a smoke-test size (README).
 name: quickstart
 seed: 2026
