@@ -221,12 +221,25 @@ TEST(QuickCyclic, CostBreakdownCoversEveryStageAndItsSteps) {
     EXPECT_GE(cost[k].wall_seconds, 0.0);
     wall += cost[k].wall_seconds;
   }
-  // The loading stage ran cycles_run cycles of steps_per_cycle steps (more where the physical
-  // clock slowed, by up to 1/clock_min): its steps are counted, not the replica's.
+  // The loading stage ran cycles_run cycles: the phase advances by dt clock / T_sim per step with
+  // clock in [clock_min, 1], so the stage's simulated time (its final record's sim_time, the sum
+  // of its steps' dt) lies in [cycles_run T_sim, cycles_run T_sim / clock_min]. Its steps are
+  // that time over their mean dt. dt is not constant: it is recomputed from the contacts present
+  // at every neighbour-list rebuild (dem/system.cpp) and grows as the softening specimen loses
+  // contacts (here by 2.3% on average at 160 T_1, which is why steps can fall short of
+  // cycles_run * steps_per_cycle, a figure taken at the stage's start). So the steps are checked
+  // against the time at the starting dt with 10% either way: a count of another order (the
+  // steps per cycle, a stage counted twice or cut short) fails it; the preparation's steps added
+  // (70-130k at 600 spheres, 4-13% of a cyclic stage) might not, which the stderr line below and
+  // the preparation's own check cover.
   const auto& r = run.result;
-  const double nominal = r.cycles_run * r.steps_per_cycle;
-  EXPECT_GE(double(cost.back().steps), nominal - 2);
-  EXPECT_LE(double(cost.back().steps), nominal / r.clock_min + 2);
+  ASSERT_FALSE(r.series.empty());
+  const double t_stage = r.series.back().sim_time;  // the state the outcome was decided on
+  EXPECT_GE(t_stage, r.cycles_run * r.T_sim * (1 - 1e-9));
+  EXPECT_LE(t_stage, r.cycles_run * r.T_sim / r.clock_min * (1 + 1e-9));
+  const double mean_dt = t_stage / double(cost.back().steps);
+  EXPECT_GT(mean_dt, 0.9 * r.dt) << "more steps than the stage's time holds";
+  EXPECT_LT(mean_dt, 1.1 * r.dt) << "fewer steps than the stage's time holds";
   // The preparation's steps are the preparation stage's of /stages, every attempt included; a
   // specimen restored from the cache (another test prepared it first) cost none and no attempt.
   if (cost[1].attempts == 0) {
