@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(build-essential cmake libeigen3-dev libopenmpi-dev openmpi-bin libhdf5-dev hdf5-tools
           libgsl-dev libyaml-cpp-dev libgtest-dev libcli11-dev
-          python3-numpy python3-h5py python3-matplotlib python3-scipy
+          python3-numpy python3-h5py python3-matplotlib python3-scipy python3-yaml
           chromium chromium-driver python3-selenium)  # the last three: the report's browser test
 missing=()
 for p in "${packages[@]}"; do

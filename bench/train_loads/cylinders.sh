@@ -5,9 +5,10 @@
 # 5 cycles. ensembles/paper_table2.yaml with its packings and cycle limit set here; tests 2, 4
 # and 5 differ only in the physical frequency, which the time-scaled DEM does not see, so they
 # are one replica reported three times (two ranks run the four distinct ones).
-# Usage: [TESTS="1 2 3 4 5 6"] [OUT=dir] [NP=ranks] bash bench/train_loads/cylinders.sh [cycle limit] [key=value...]
+# Usage: [TESTS="1 2 3 4 5 6"] [OUT=dir] [NP=ranks] [WALL=40m] bash bench/train_loads/cylinders.sh [cycle limit] [key=value...]
 # (TESTS keeps only those tests; key=value pairs set every replica, e.g.
-# time_scaling.periods_T1=40 with its own OUT for a slower rate on the same packing).
+# time_scaling.periods_T1=40 with its own OUT for a slower rate on the same packing; WALL stops
+# the study cleanly after that long, its running replicas checkpointed: rerun to continue).
 # defaults: 5 cycles, the configs as shipped (20 T_1: the cylinder's rate convergence is not
 # measured); about 1 h on 2 cores. CI runs a reduced but real version: `bash
 # bench/train_loads/cylinders.sh 1 specimen.height=0.070 specimen.size_scale=60` (a cylinder
@@ -28,6 +29,7 @@ sed -e "s#^base: .*#base: $PWD/configs/table2/2.yaml#" -e "s#^packings: .*#packi
   ensembles/paper_table2.yaml | awk -v keep=" $tests " \
   '/^  - .*# test [0-9]+$/ { if (index(keep, " " $NF " ") == 0) next } { print }' > "$out/study.yaml"
 start=$(date +%s)
-mpirun -np "${NP:-2}" --oversubscribe --bind-to none build/liq ensemble "$out/study.yaml" -o "$out/study.h5" --resume -q > /dev/null
+mpirun -np "${NP:-2}" --oversubscribe --bind-to none build/liq ensemble "$out/study.yaml" -o "$out/study.h5" --resume \
+  ${WALL:+--wall-time "$WALL"} -q > /dev/null || { rc=$?; [ "$rc" = 6 ] && echo "== stopped at WALL=$WALL: rerun to continue"; exit "$rc"; }
 echo "== Table 2 cylinders on the calibrated material: 1 packing, $cycles-cycle limit, $(( $(date +%s) - start )) s"
 /usr/bin/python3 bench/train_loads/cylinders.py "$out/study.h5" $tests
