@@ -1,8 +1,8 @@
 """How many of recovery.sh's 95% intervals hold the known value, out of all K points: a point
 whose fit is refused, fails or ends without intervals counts as not holding, and is listed.
 Prints each point's standardised error (fitted - true) / sd, the count with its Clopper-Pearson
-95% interval, and the chance of at least that many under a true coverage of 95% and 80% (what
-K points can tell apart).
+95% interval, and the chance of as few or fewer holding under a true coverage of 95% and 80%
+(what K points can tell apart).
 Usage: coverage_tally.py OUT_DIR K"""
 import math
 import sys
@@ -10,6 +10,12 @@ import sys
 import h5py
 import yaml
 from scipy import stats
+
+
+
+def text(v):
+    return v.decode() if isinstance(v, bytes) else v
+
 
 out, K = sys.argv[1], int(sys.argv[2])
 held, z = 0, []
@@ -20,17 +26,16 @@ for k in range(1, K + 1):
     except OSError:
         print(f"point {k}: no record (counts as not holding)")
         continue
-    ended = f.attrs["ended"].decode() if isinstance(f.attrs["ended"], bytes) else f.attrs["ended"]
-    names = [n.decode() if isinstance(n, bytes) else n for n in f["free"]["key"][()]]
-    truth = float(truth_cfg["set"][names[0]])
+    ended, message = text(f.attrs["ended"]), text(f.attrs["message"])
+    truth = float(truth_cfg["set"][text(f["free"]["key"][0])])
     if "lo95" not in f["free"] or not math.isfinite(f["free"]["lo95"][0]):
-        print(f"point {k}: true {truth:.6g}, {ended}, no interval: {f.attrs['message'].decode()} (counts as not holding)")
+        print(f"point {k}: true {truth:.6g}, {ended}, no interval: {message} (counts as not holding)")
         continue
     v, lo, hi, sd = (f["free"][c][0] for c in ("value", "lo95", "hi95", "sd"))
     inside = lo <= truth <= hi
     if ended != "fitted":  # no material, no claimed interval: shown, not counted
         print(f"point {k}: true {truth:.6g}, {ended} (its interval [{lo:.6g}, {hi:.6g}] about {v:.6g} "
-              f"{'would hold' if inside else 'would miss'}): {f.attrs['message'].decode()} (counts as not holding)")
+              f"{'would hold' if inside else 'would miss'}): {message} (counts as not holding)")
         continue
     held += inside
     z.append((v - truth) / sd)
